@@ -226,12 +226,22 @@ def _without_cyclic_gc():
     Parsing allocates millions of small, acyclic nodes that stay alive until the report is built; the collector
     keeps re-scanning the growing trees without finding garbage (reference counting frees what dies). Measured on
     the corpus: 6.2 s CPU with the collector (even at a 100 000-object threshold), 5.0 s without.
+
+    Simply re-enabling it at the end would make the next allocation collect the youngest generation, which by then
+    holds every object of the run (1.3 million on the corpus: 0.6 s). Instead the run's objects are moved to the
+    oldest generation in one step (``freeze`` + ``unfreeze`` merge the generation lists without scanning them), as
+    if they had survived the young collections; they are looked at again by the next full collection, which is
+    also when a dropped report is reclaimed. When someone else has frozen objects (a pre-fork server, say), their
+    freeze is left alone and the collector is just re-enabled.
     """
     was_enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
+            gc.unfreeze()
         if was_enabled:
             gc.enable()
 
