@@ -41,7 +41,8 @@ from rapidlint.rules.base import Rule, Violation
 from rapidlint.source import SourceError, SourceFile
 from rapidlint.suppressions import FileSuppressions
 from rapidlint.syntax import ast
-from rapidlint.task import (Discoverer, FileNote, SplitNote, Task, TaskPlan, foreign_reason, split_programs)
+from rapidlint.task import (Discovered, Discoverer, FileNote, FileOutline, SplitNote, Task, TaskPlan, TaskShape,
+                            foreign_reason, split_programs)
 
 FAIL_ON_CHOICES = ("error", "warning", "info", "hint", "never")
 
@@ -353,11 +354,29 @@ class _Run:
             return
         self.report.files.append(pf.path)
         task = Task(Path(source.path).stem or "stdin", [pf], config.entry, "stdin",
-                    robotware=config.robotware or _detect_robotware([pf], None))
+                    robotware=config.robotware or _detect_robotware([pf.path], None))
         self.tasks.append(task)
         self.task_configs[id(task)] = config
 
     def _discover(self) -> None:
+        found = self._find()
+        for plan in found.plans:
+            files = []
+            for path in plan.paths:
+                pf = self._load(path, explicit=_resolve(path) in found.explicit)
+                if pf is not None:
+                    files.append(pf)
+            if not files:
+                continue
+            by_path = {f.path: f for f in files}
+            for shape, config, robotware in self._shape_tasks(plan, [FileOutline.of(f) for f in files]):
+                task = Task(shape.name, [by_path[p] for p in shape.paths], shape.entry, shape.discovery, shape.shared,
+                            robotware, shape.root)
+                self.tasks.append(task)
+                self.task_configs[id(task)] = config
+
+    def _find(self) -> Discovered:
+        """Task plans for the run's paths; discovery's own findings and silent skips are recorded."""
         hook_ignore = self.host.ignore_file if self.host.pm.hook.rapidlint_ignore_file.get_hookimpls() else None
         hook_extra = (self.host.discover_files if self.host.pm.hook.rapidlint_discover_files.get_hookimpls()
                       else None)
@@ -367,23 +386,17 @@ class _Run:
             self.report.skipped.append((_display(path), reason))
         for note in found.notes:
             self._note(note)
-        for plan in found.plans:
-            files = []
-            for path in plan.paths:
-                pf = self._load(path, explicit=_resolve(path) in found.explicit)
-                if pf is not None:
-                    files.append(pf)
-            if not files:
-                continue
-            config = self.resolver.for_path(plan.root)
-            entry = plan.entry or config.entry
-            tasks, split = split_programs(plan, files, entry)
-            if split is not None:
-                self._split_note(split, entry, len(tasks))
-            for task in tasks:
-                task.robotware = config.robotware or plan.robotware or _detect_robotware(task.files, None)
-                self.tasks.append(task)
-                self.task_configs[id(task)] = config
+        return found
+
+    def _shape_tasks(self, plan: TaskPlan, files: list[FileOutline]) -> list[tuple[TaskShape, Config, str]]:
+        """The tasks of one plan whose files were read (with their configuration and RobotWare version)."""
+        config = self.resolver.for_path(plan.root)
+        entry = plan.entry or config.entry
+        shapes, split = split_programs(plan, files, entry)
+        if split is not None:
+            self._split_note(split, entry, len(shapes))
+        return [(shape, config, config.robotware or plan.robotware or _detect_robotware(shape.paths, None))
+                for shape in shapes]
 
     def _load(self, path: Path, *, explicit: bool) -> ParsedFile | None:
         key = _resolve(path)
@@ -443,8 +456,7 @@ class _Run:
         names = [m.path for m in split.mains]
         shown = ", ".join(names[:5]) + (f", … ({len(names) - 5} more)" if len(names) > 5 else "")
         first = split.mains[0]
-        found = next((r for r in first.routines if r.name.key == entry.lower()), None)
-        loc = first.location(found.name.span if found else None)
+        loc = first.procs.get(entry.lower()) or _file_location(first.path)
         where = _display(split.root) or "."
         message = (f"{len(split.mains)} independent programs under {where} (modules defining PROC {entry}) are checked "
                    f"as separate tasks: {shown}")
@@ -665,10 +677,10 @@ def _display(path: Path) -> str:
     return p.as_posix() if str(p) != "." else "."
 
 
-def _detect_robotware(files: Iterable[ParsedFile], hint: str | None) -> str:
+def _detect_robotware(paths: Iterable[str], hint: str | None) -> str:
     if hint:
         return hint
-    return "7" if any(f.path.lower().endswith((".modx", ".sysx")) for f in files) else "6"
+    return "7" if any(p.lower().endswith((".modx", ".sysx")) for p in paths) else "6"
 
 
 # --------------------------------------------------------------------------------------- rule author helper

@@ -28,9 +28,10 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Literal
+from typing import TYPE_CHECKING, Callable, Literal, Mapping
 
 from rapidlint.context import ParsedFile
+from rapidlint.diagnostics import Location
 from rapidlint.source import PROGRAM_SUFFIXES, RAPID_SUFFIXES
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -383,16 +384,52 @@ def foreign_reason(path: Path | str, text: str) -> str | None:
 
 
 @dataclass
+@dataclass(frozen=True)
+class FileOutline:
+    """What forming tasks needs to know of a parsed file — small enough to send between processes.
+
+    Attributes:
+        path: the display path.
+        module_names: module names as written.
+        procs: lower-case name → location of the name, for each PROC of the file.
+    """
+
+    path: str
+    module_names: tuple[str, ...]
+    procs: Mapping[str, Location]
+
+    @classmethod
+    def of(cls, pf: ParsedFile) -> "FileOutline":
+        procs: dict[str, Location] = {}
+        for r in pf.routines:
+            if r.kind == "PROC":
+                procs.setdefault(r.name.key, pf.location(r.name.span))
+        return cls(pf.path, tuple(pf.module_names), procs)
+
+
+@dataclass(frozen=True)
+class TaskShape:
+    """A task with its files named by display path, as :func:`split_programs` forms it."""
+
+    name: str
+    paths: tuple[str, ...]
+    entry: str
+    discovery: Discovery
+    shared: frozenset[str] = frozenset()
+    root: str | None = None
+
+
+@dataclass
 class SplitNote:
     """What :func:`split_programs` did, for the RL006 finding."""
 
     root: Path
-    mains: list[ParsedFile]
-    shared: list[ParsedFile]  # modules joined to more than one program
-    orphans: list[ParsedFile]  # modules with no program nearby, checked per directory
+    mains: list[FileOutline]
+    shared: list[FileOutline]  # modules joined to more than one program
+    orphans: list[FileOutline]  # modules with no program nearby, checked per directory
 
 
-def split_programs(plan: TaskPlan, files: list[ParsedFile], entry: str) -> tuple[list[Task], SplitNote | None]:
+def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tuple[list[TaskShape], SplitNote | None]:
     """One task for ``plan``, or one per module defining ``entry`` when there are several.
 
     Only implicit groupings (``arguments``, ``directory``) are split; a .pgf, backup or configured task is what
@@ -408,21 +445,21 @@ def split_programs(plan: TaskPlan, files: list[ParsedFile], entry: str) -> tuple
     """
     key = entry.lower()
     if plan.discovery in ("arguments", "directory"):
-        mains = [f for f in files if any(r.kind == "PROC" and r.name.key == key for r in f.routines)]
+        mains = [f for f in files if key in f.procs]
     else:
         mains = []
     if len(mains) < 2:
-        return [Task(plan.name, files, entry, plan.discovery, root=str(plan.root))], None
+        return [TaskShape(plan.name, tuple(f.path for f in files), entry, plan.discovery, root=str(plan.root))], None
     root_depth = len(_resolved(plan.root).parts) if _resolved(plan.root).is_dir() else len(_parts(str(plan.root)))
     main_ids = {id(m) for m in mains}
-    members: dict[int, list[ParsedFile]] = {id(m): [m] for m in mains}
-    main_dirs = {id(m): _parts(m.source.path) for m in mains}
-    shared: list[ParsedFile] = []
-    orphans: dict[tuple[str, ...], list[ParsedFile]] = {}
+    members: dict[int, list[FileOutline]] = {id(m): [m] for m in mains}
+    main_dirs = {id(m): _parts(m.path) for m in mains}
+    shared: list[FileOutline] = []
+    orphans: dict[tuple[str, ...], list[FileOutline]] = {}
     for f in files:
         if id(f) in main_ids:
             continue
-        fdir = _parts(f.source.path)
+        fdir = _parts(f.path)
         depth = {mid: _common_len(fdir, d) for mid, d in main_dirs.items()}
         branch = [m for m in mains if depth[id(m)] in (len(fdir), len(main_dirs[id(m)]))]
         candidates = branch or [m for m in mains if depth[id(m)] > root_depth]
@@ -438,7 +475,7 @@ def split_programs(plan: TaskPlan, files: list[ParsedFile], entry: str) -> tuple
     shared_paths = frozenset(f.path for f in shared)
     order = {id(f): i for i, f in enumerate(files)}
 
-    def base_name(m: ParsedFile) -> str:
+    def base_name(m: FileOutline) -> str:
         return m.module_names[0] if m.module_names else Path(m.path).stem
 
     counts: dict[str, int] = {}
@@ -448,11 +485,12 @@ def split_programs(plan: TaskPlan, files: list[ParsedFile], entry: str) -> tuple
     for m in mains:
         name = base_name(m) if counts[base_name(m).lower()] == 1 else f"{base_name(m)} ({m.path})"
         group = sorted(members[id(m)], key=lambda f: order[id(f)])
-        tasks.append(Task(name, group, entry, "split", frozenset(f.path for f in group if f.path in shared_paths),
-                          root=str(plan.root)))
+        tasks.append(TaskShape(name, tuple(f.path for f in group), entry, "split",
+                               frozenset(f.path for f in group if f.path in shared_paths), root=str(plan.root)))
     for group in orphans.values():
         directory = str(Path(group[0].path).parent)
-        tasks.append(Task(f"{directory} (no {entry})", group, entry, "split", root=directory))
+        tasks.append(TaskShape(f"{directory} (no {entry})", tuple(f.path for f in group), entry, "split",
+                               root=directory))
     return tasks, SplitNote(plan.root, mains, shared, [f for g in orphans.values() for f in g])
 
 
