@@ -1,7 +1,6 @@
 import math
 
 from rapidlint.diagnostics import Severity
-from rapidlint.execution.trace import MotionStatus
 from rapidlint.geometry.reporting import (ExecutionRule, group_by_statement, instruction_label, mm, related_calls,
                                           seed_example, times, vec)
 from rapidlint.rules.base import Violation
@@ -52,6 +51,8 @@ class TargetOutOfReach(ExecutionRule):
     examples_fail = (seed_example("    MoveJ Offs(pHome, 1000, 0, 0), v1000, fine, TCP_VentosaTool;\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import MotionStatus  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         bad = [s for s in trace.segments if s.status is MotionStatus.out_of_reach]
         for group in group_by_statement(bad, lambda s: s.source):

@@ -1,5 +1,4 @@
 from rapidlint.diagnostics import Severity
-from rapidlint.execution.trace import MotionStatus
 from rapidlint.geometry.reporting import (ExecutionRule, conf_text, group_by_statement, instruction_label,
                                           joints_text, related_calls, seed_example, starts_after_failure, times)
 from rapidlint.rules.base import Violation
@@ -52,6 +51,8 @@ class ConfMismatch(ExecutionRule):
         "  CONST robtarget pFar := [[1400,0,300],[0,0,1,0],[0,0,0,6],[9E9,9E9,9E9,9E9,9E9,9E9]];\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import MotionStatus  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         # A linear move's arrival depends on where it starts: after a failed move that is not where the program
         # meant, so only a joint move's mismatch (which depends on its target alone) is reported then.

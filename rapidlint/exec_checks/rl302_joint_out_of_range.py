@@ -1,5 +1,4 @@
 from rapidlint.diagnostics import Severity
-from rapidlint.execution.trace import MotionStatus
 from rapidlint.geometry.reporting import (AXIS_NAMES, ExecutionRule, conf_text, deg, group_by_statement,
                                           instruction_label, joints_text, related_calls, seed_example, times)
 from rapidlint.rules.base import Violation
@@ -84,6 +83,8 @@ class JointOutOfRange(ExecutionRule):
         "    MoveAbsJ [[0,0,0,0,125,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v1000, fine, TCP_VentosaTool;\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import MotionStatus  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         robot = trace.robot
         bad = [s for s in trace.segments if s.status is MotionStatus.joint_limits and s.axis_excess]

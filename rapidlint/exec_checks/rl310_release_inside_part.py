@@ -1,5 +1,3 @@
-import statistics
-
 from pydantic import BaseModel, Field
 
 from rapidlint.diagnostics import Severity
@@ -42,6 +40,8 @@ def intended_clearance(outcome, report, tolerances, option: float | None, *, use
             return found[1], f"the programmed {num(found[1])} mm offset"
     drops = clean_drops(report, tolerances)
     if drops:
+        import statistics
+
         return statistics.median(drops), "the drop of this program's other releases"
     return 0.5 * tolerances.allowed_drop_height, "half the allowed drop height"
 

@@ -1,6 +1,5 @@
 from rapidlint.diagnostics import Severity
 from rapidlint.exec_checks.rl39_support import SimulationRule, call_sites, seed_module
-from rapidlint.execution.trace import Termination
 from rapidlint.rules.base import Violation
 from rapidlint.syntax import ast
 
@@ -61,6 +60,8 @@ class EndlessLoop(SimulationRule):
                                  "  VAR num n;\n  VAR num m;\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import Termination  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         if trace.termination is not Termination.step_budget:
             return

@@ -1,6 +1,5 @@
 from rapidlint.diagnostics import Severity
 from rapidlint.exec_checks.rl39_support import SimulationRule, call_sites, seed_module
-from rapidlint.execution.trace import Termination
 from rapidlint.rules.base import Violation
 
 
@@ -36,6 +35,8 @@ class TimeBudgetExhausted(SimulationRule):
     examples_fail = (seed_module("    WHILE TRUE DO\n      WaitTime 60;\n    ENDWHILE\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import Termination  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         if trace.termination is not Termination.time_budget:
             return

@@ -1,6 +1,5 @@
 from rapidlint.diagnostics import Severity
 from rapidlint.exec_checks.rl39_support import SimulationRule, call_sites, seed_module
-from rapidlint.execution.trace import Termination
 from rapidlint.rules.base import Violation
 
 
@@ -58,6 +57,8 @@ class WaitNeverSatisfied(SimulationRule):
     examples_fail = (seed_module("    PulseDO DO_Caja_pq;\n    WaitDI DI_Sensor_Sup, 1;\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import Termination  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         cell = trace.cell
         if trace.termination is Termination.blocked:

@@ -1,6 +1,5 @@
 from rapidlint.diagnostics import Severity
 from rapidlint.exec_checks.rl39_support import SimulationRule, call_sites, seed_module
-from rapidlint.execution.trace import Termination
 from rapidlint.rules.base import Violation
 
 
@@ -34,6 +33,8 @@ class SimulationTooDeep(SimulationRule):
     examples_fail = (seed_module("    reg1 := " + "(" * 4000 + "1" + ")" * 4000 + ";\n"),)
 
     def check(self, ctx):
+        from rapidlint.execution.trace import Termination  # here, not at the top: registering stays light
+
         trace = self.trace(ctx)
         if trace.termination is not Termination.too_deep:
             return
