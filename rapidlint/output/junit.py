@@ -10,7 +10,6 @@ a crashed test would be. The output carries no timestamps or durations, so the s
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from collections import Counter
 from typing import TYPE_CHECKING, Iterable
 
@@ -18,6 +17,8 @@ from rapidlint.diagnostics import Diagnostic
 from rapidlint.output.base import Formatter
 
 if TYPE_CHECKING:  # pragma: no cover
+    import xml.etree.ElementTree as ET
+
     from rapidlint.engine import Report
 
 FAILING = frozenset({"error", "warning"})
@@ -39,6 +40,8 @@ def _counts(diagnostics: Iterable[Diagnostic]) -> str:
 def _case(suite: ET.Element, classname: str, name: str, diagnostics: list[Diagnostic], *,
           file: str | None = None) -> tuple[int, int]:
     """Add one test case; returns (failures, errors) it counts for."""
+    import xml.etree.ElementTree as ET
+
     attrs = {"classname": classname, "name": name}
     if file is not None:
         attrs["file"] = file
@@ -65,6 +68,9 @@ def junit_xml(report: "Report", *, group_by: str = "file") -> str:
     """The JUnit XML document of ``report``; ``group_by`` is ``"file"`` or ``"rule"``."""
     if group_by not in ("file", "rule"):
         raise ValueError(f"group_by must be 'file' or 'rule', not {group_by!r}")
+    # Imported here: every run registers this format, few use it.
+    import xml.etree.ElementTree as ET
+
     suites = ET.Element("testsuites", {"name": SUITE_NAME})
     suite = ET.SubElement(suites, "testsuite", {"name": SUITE_NAME if group_by == "file" else f"{SUITE_NAME}.rules"})
     diagnostics = list(report.diagnostics)

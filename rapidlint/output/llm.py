@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from rapidlint.correction import actionable_diagnostics, build_prompt
 from rapidlint.diagnostics import Severity
 from rapidlint.output.base import Formatter
 
@@ -31,6 +30,9 @@ class LlmFormatter(Formatter):
         self.catalog = catalog
 
     def format(self, report: "Report") -> str:
+        # Imported here: every run registers this format, few use it.
+        from rapidlint.correction import actionable_diagnostics, build_prompt
+
         sources = getattr(report, "sources", None) or {}
         with_findings: list[str] = []
         for d in actionable_diagnostics(report.diagnostics):
