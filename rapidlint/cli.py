@@ -11,6 +11,8 @@ shows a traceback; ``-v`` shows those of internal errors.
 from __future__ import annotations
 
 import argparse
+import atexit
+import gc
 import os
 import sys
 from typing import Any, Sequence
@@ -120,6 +122,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"rapidlint {_version()}")
         return 0
     verbose = getattr(args, "verbose", False)
+    _skip_final_collection()
+    # Start-up allocates tens of thousands of long-lived objects (modules, classes, pydantic schemas); the cyclic
+    # collector would scan them again and again without finding garbage. The server (mcp) runs for long: not there.
+    pause_gc = gc.isenabled() and args.command != "mcp"
+    if pause_gc:
+        gc.disable()
     try:
         return _dispatch(args)
     except KeyboardInterrupt:
@@ -140,6 +148,20 @@ def main(argv: Sequence[str] | None = None) -> int:
             traceback.print_exc()
         _err(f"internal error: {type(exc).__name__}: {exc} (this is a bug in rapidlint; -v shows the traceback)")
         return 2
+    finally:
+        if pause_gc:
+            gc.enable()
+
+
+def _skip_final_collection() -> None:
+    """At interpreter exit, move every object to the permanent generation (``gc.freeze``).
+
+    The interpreter's last full collection and the teardown of the cycles it finds would cost ~50 ms after a
+    ``check``; the operating system reclaims the memory at once. Registered by the command only, never by the
+    library: objects still alive at exit get no finalizer call (Python does not promise one either).
+    """
+    atexit.unregister(gc.freeze)
+    atexit.register(gc.freeze)
 
 
 def _dispatch(args: argparse.Namespace) -> int:
