@@ -171,3 +171,22 @@ def test_internal_error_exit_2(tmp_path, monkeypatch, fake_host, capsys):
     (tmp_path / "a.mod").write_text(CLEAN)
     assert cli.main(["a.mod", "--ignore", "TST"]) == 2
     assert "plugin 'bad-plugin'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_main_leaves_the_cyclic_collector_as_it_found_it(tmp_path, monkeypatch, fake_host, enabled):
+    # The command pauses the collector during start-up; an in-process caller must get its own setting back,
+    # also when the run ends in an error.
+    import gc
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a.mod").write_text(CLEAN)
+    was = gc.isenabled()
+    try:
+        (gc.enable if enabled else gc.disable)()
+        assert cli.main(["a.mod", "--ignore", "TST"]) == 0
+        assert gc.isenabled() is enabled
+        assert cli.main(["missing.mod"]) == 2
+        assert gc.isenabled() is enabled
+    finally:
+        (gc.enable if was else gc.disable)()
