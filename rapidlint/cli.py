@@ -81,6 +81,8 @@ def build_parser() -> argparse.ArgumentParser:
     cfg.add_argument("--expect", metavar="KEY=VALUE,…", action="append", default=[],
                      help="what the task asked for, added to --spec: tool=…, wobj=…, signal=name[:kind], "
                           "routine=…, motion=MoveL, speed=500 (repeatable)")
+    cfg.add_argument("-j", "--jobs", type=_jobs, default=0, metavar="N",
+                     help="processes for a large run (default 0: one per available core; 1: this process only)")
     fix = check.add_argument_group("fixes")
     fix.add_argument("--fix", action="store_true", help="apply safe fixes to the files")
     fix.add_argument("--unsafe-fixes", action="store_true", help="also apply (or offer) unsafe fixes")
@@ -103,6 +105,16 @@ def build_parser() -> argparse.ArgumentParser:
     mcp.add_argument("--root", default=".", help="the only directory whose files the tools may read (default: .)")
     mcp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
     return parser
+
+
+def _jobs(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected 0 (one per core) or more, got {value}")
+    return value
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -247,7 +259,10 @@ def _check(args: argparse.Namespace) -> int:
 
         expected = spec_from_expect(args.expect)
         inputs = {"spec": load_spec(args.spec).merged(expected) if args.spec else expected}
-    linter = Linter(host=host, config=args.config, overrides=overrides, verbose=args.verbose, inputs=inputs)
+    # --fix and --diff re-check the changed files and need every syntax tree in this process
+    jobs = 1 if args.fix or args.diff else args.jobs
+    linter = Linter(host=host, config=args.config, overrides=overrides, verbose=args.verbose, inputs=inputs,
+                    jobs=jobs)
     base_config = linter.resolver.for_path(Path(args.stdin_filename) if use_stdin and args.stdin_filename
                                            else (Path(paths[0]) if not use_stdin else None))
 

@@ -169,16 +169,21 @@ class Linter:
         inputs: input values given directly (``{"cell": cell}``), in addition to the plugins' loaders.
         no_plugins: do not load third-party plugins (when ``host`` is not given).
         verbose: keep tracebacks of internal errors and the list of silently skipped files.
+        jobs: processes checking a large run (0: one per available core). With more than one, a run of enough
+            files is shared out to forked worker processes (POSIX only; see :mod:`rapidlint.parallel`): the
+            findings are the same, but :attr:`Report.parsed`, :attr:`Report.contexts` and ``Session.tasks`` then
+            hold only what this process checked itself. Do not ask for several from a multi-threaded program.
     """
 
     def __init__(self, *, host: PluginHost | None = None, config: Config | str | Path | None = None,
                  overrides: Overrides | None = None, inputs: Mapping[str, Any] | None = None,
-                 no_plugins: bool = False, verbose: bool = False):
+                 no_plugins: bool = False, verbose: bool = False, jobs: int = 1):
         self.host = host or PluginHost(third_party=False if no_plugins else None)
         self.resolver = ConfigResolver(self.host.registry, self.host.config_models, config=config,
                                        overrides=overrides)
         self.given_inputs = dict(inputs or {})
         self.verbose = verbose
+        self.jobs = jobs
         self._catalogs: dict[str, Any] = {}
 
     @property
@@ -311,7 +316,7 @@ class _Run:
         self.tasks: list[Task] = []
         self.task_configs: dict[int, Config] = {}
         self.ran: dict[str, set[str]] = {}  # file path -> codes of the rules that ran on it
-        self.skipped_inputs: dict[str, tuple[set[str], ParsedFile]] = {}
+        self.skipped_inputs: dict[str, tuple[set[str], str]] = {}  # input → (rules needing it, first file)
         self.failed_analyses: dict[tuple[int, str], tuple[AnalysisFailed, list[str], Task]] = {}
         self._inputs: dict[int, _LazyInputs] = {}
         self._rules: dict[type[Rule], Rule] = {}
@@ -325,22 +330,29 @@ class _Run:
             self.paths[0] if self.paths else None)
         session = Session(self.host, list(self.paths), self.resolver.for_path(base_path), self.linter.verbose)
         self.host.session_start(session)
+        summaries = None
         if stdin is not None:
             self._stdin_task(stdin)
+            diagnostics = self._check_tasks()
         else:
-            self._discover()
+            found = self._find()
+            from rapidlint import parallel
+
+            workers = parallel.worker_count(self, found)
+            if workers > 1:
+                diagnostics, summaries = parallel.ParallelRun(self, found, workers).execute()
+            else:
+                self._form_tasks(found)
+                diagnostics = self._check_tasks()
         session.tasks = self.tasks
-        self._run_rules()
-        self._finish_meta()
-        diagnostics = self._filter()
         diagnostics = self.host.post_process(diagnostics, session)
         self.report.diagnostics = sorted(diagnostics, key=Diagnostic.sort_key)
         self.report.registry = self.registry
         self.report.contexts = list(self._contexts.values())
         if self._inputs:
             self.report.inputs = next(iter(self._inputs.values()))
-        self.report.tasks = [TaskSummary(t.name, t.discovery, [f.path for f in t.files], t.robotware)
-                             for t in self.tasks]
+        self.report.tasks = summaries if summaries is not None else [
+            TaskSummary(t.name, t.discovery, [f.path for f in t.files], t.robotware) for t in self.tasks]
         self.host.session_finish(session, self.report)
         self.report.errors = [str(e) for e in self.host.errors]
         return self.report
@@ -358,8 +370,8 @@ class _Run:
         self.tasks.append(task)
         self.task_configs[id(task)] = config
 
-    def _discover(self) -> None:
-        found = self._find()
+    def _form_tasks(self, found: Discovered) -> None:
+        """Read and parse the planned files and form the tasks (the sequential run)."""
         for plan in found.plans:
             files = []
             for path in plan.paths:
@@ -471,12 +483,33 @@ class _Run:
 
     # -------------------------------------------------------------------------------------------- the rules
 
-    def _run_rules(self) -> None:
-        rules = [r for r in self.registry.rules if r.check is not Rule.check]
+    def _check_tasks(self) -> list[Diagnostic]:
+        """Run the rules on the tasks formed and return the findings as reported (the sequential run)."""
+        self._run_rules(self.tasks)
+        self._failed_analysis_meta()
+        self._skipped_input_meta()
+        return self._filter()
+
+    def _checked_rules(self) -> list[type[Rule]]:
+        return [r for r in self.registry.rules if r.check is not Rule.check]
+
+    def _tiers(self, rules: list[type[Rule]]) -> list[Tier]:
+        return sorted({r.tier for r in rules}, key=lambda t: t.order)
+
+    def _note_missing_inputs(self, rule_cls: type[Rule], inputs: Mapping[str, Any], first_path: str) -> bool:
+        """Record the inputs ``rule_cls`` needs but the task lacks (for RL002); True when there are any."""
+        missing = [name for name in sorted(rule_cls.requires) if name not in inputs]
+        for name in missing:
+            codes, _ = self.skipped_inputs.setdefault(name, (set(), first_path))
+            codes.add(rule_cls.code)
+        return bool(missing)
+
+    def _run_rules(self, tasks: list[Task]) -> None:
+        rules = self._checked_rules()
         checked_file_rules: set[tuple[int, type[Rule]]] = set()
-        for tier in sorted({r.tier for r in rules}, key=lambda t: t.order):
+        for tier in self._tiers(rules):
             tier_rules = [r for r in rules if r.tier is tier]
-            for task in self.tasks:
+            for task in tasks:
                 config = self.task_configs[id(task)]
                 tctx = self._task_context(task, config)
                 enabled = config.enabled_codes
@@ -484,11 +517,7 @@ class _Run:
                 for rule_cls in tier_rules:
                     if rule_cls.code not in enabled:
                         continue
-                    missing = [name for name in sorted(rule_cls.requires) if name not in tctx.inputs]
-                    if missing:
-                        for name in missing:
-                            codes, _ = self.skipped_inputs.setdefault(name, (set(), task.files[0]))
-                            codes.add(rule_cls.code)
+                    if self._note_missing_inputs(rule_cls, tctx.inputs, task.files[0].path):
                         continue
                     for name in rule_cls.requires:  # load now, outside the rule's error handling
                         tctx.inputs[name]
@@ -515,14 +544,17 @@ class _Run:
         cached = self._contexts.get(id(task))
         if cached is not None:
             return cached
+        robotware = task.robotware
+        tctx = TaskContext(task, config, self._inputs_for(config), lambda: self.linter.catalog_for(robotware))
+        self._contexts[id(task)] = tctx
+        return tctx
+
+    def _inputs_for(self, config: Config) -> "_LazyInputs":
         inputs = self._inputs.get(id(config))
         if inputs is None:
             loaders = self.host.input_loaders(config, list(self.paths))
             inputs = self._inputs[id(config)] = _LazyInputs(self.linter.given_inputs, loaders)
-        robotware = task.robotware
-        tctx = TaskContext(task, config, inputs, lambda: self.linter.catalog_for(robotware))
-        self._contexts[id(task)] = tctx
-        return tctx
+        return inputs
 
     def _check(self, rule_cls: type[Rule], ctx: RuleContext, task: Task) -> None:
         try:
@@ -585,14 +617,16 @@ class _Run:
         if tb:
             self.report.tracebacks.append(tb)
 
-    def _finish_meta(self) -> None:
+    def _failed_analysis_meta(self) -> None:
         for failed, codes, task in self.failed_analyses.values():
             self._internal_error(
                 task.files[0].location(None),
                 f"analysis {failed.label} failed in task {task.name}: {type(failed.error).__name__}: "
                 f"{failed.error}; rules {', '.join(sorted(codes))} did not run",
                 tb="".join(traceback.format_exception(failed.error)))
-        for name, (codes, file) in sorted(self.skipped_inputs.items()):
+
+    def _skipped_input_meta(self) -> None:
+        for name, (codes, path) in sorted(self.skipped_inputs.items()):
             rules = [self.registry.by_code[c] for c in sorted(codes)]
             tiers = {r.tier for r in rules}
             tier_enabled = {r.code for r in self.registry.rules
@@ -603,7 +637,7 @@ class _Run:
                 what = f"{len(rules)} rule{'s' if len(rules) > 1 else ''}"
             how = INPUT_HINTS.get(name, f"no plugin provides the input {name!r}")
             listed = ", ".join(f"{r.code} {r.name}" for r in rules[:8]) + (" …" if len(rules) > 8 else "")
-            self._emit_meta("RL002", file.location(None), f"{what} skipped (needs {name}): {how}",
+            self._emit_meta("RL002", _file_location(path), f"{what} skipped (needs {name}): {how}",
                             hint=f"not run: {listed}")
 
     # ------------------------------------------------------------------------------------ filtering, dedupe

@@ -1,0 +1,492 @@
+"""Checking a large run on several cores: forked workers, each reading a share of the files and checking a share
+of the tasks.
+
+Workers are forked from the running process, so the parser tables, catalog, configuration and plugins are there
+already and a worker costs a few milliseconds. Tasks can only be formed once their files are parsed (a directory
+of programs is split by where ``PROC main`` is defined), so a run goes in two stages:
+
+1. **read** — the files, in discovery order, are cut into one contiguous share per worker, balanced by size (the
+   main process is worker 0). Each worker reads and parses its share, keeps the syntax trees and answers with
+   each file's :class:`~rapidlint.task.FileOutline`.
+2. **check** — the main process forms the tasks from the outlines, exactly as the sequential run does, and groups
+   tasks that share a file: a module serving two programs must have its suppressions and file-scope findings
+   judged in one place. Each group goes to the worker that holds most of its text (it parses what it lacks);
+   every worker runs the rules, filters its findings as the sequential run does and sends back findings, sources
+   and bookkeeping, which the main process merges in discovery order.
+
+What must see every task at once stays in the main process: the ``RL002`` summary of skipped rules (computed from
+the tasks' configurations before the check stage and handed to the worker that owns its file), discovery's own
+findings, the order of files, tasks and skips. The findings of a parallel run are those of the sequential run.
+
+A worker that fails — killed, out of memory, a crash in a native extension, a bad input raising an error — costs
+only time: the main process reads and checks that worker's share itself, so an error is reported exactly as the
+sequential run reports it.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import signal
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, TYPE_CHECKING, Any, Callable
+
+from rapidlint.task import FileOutline, Task, TaskShape
+
+if TYPE_CHECKING:  # pragma: no cover
+    from rapidlint.config import Config
+    from rapidlint.diagnostics import Diagnostic
+    from rapidlint.engine import TaskSummary, _Run
+    from rapidlint.task import Discovered, TaskPlan
+
+# Below this much source text a second process does not pay for itself: forking, sending the findings and sources
+# back and the idle wait at the stage barrier cost ~20 ms, while 256 KB (~6 000 lines) take ~0.3 s to check.
+MIN_BYTES = 256 * 1024
+# Parsing a file again costs about half of checking it (the parser is about half of a run, measured on the corpus).
+REPARSE_WEIGHT = 0.5
+# Hooks whose implementations see the tasks of the whole run; a third-party plugin implementing one keeps the
+# run in one process.
+WHOLE_RUN_HOOKS = ("rapidlint_session_start", "rapidlint_session_finish")
+
+
+def available_cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def worker_count(run: "_Run", found: "Discovered") -> int:
+    """How many processes should check this run (1: the sequential run)."""
+    jobs = run.linter.jobs or available_cores()
+    if jobs <= 1 or not hasattr(os, "fork") or run.sources:
+        return 1
+    for hook in WHOLE_RUN_HOOKS:
+        for impl in getattr(run.host.pm.hook, hook).get_hookimpls():
+            info = run.host.infos.get(impl.plugin_name)
+            if info is None or not info.core:
+                return 1
+    sizes = [size for _, _, _, size in _load_items(found)]
+    if len(sizes) < 2 or sum(sizes) < MIN_BYTES:
+        return 1
+    # each worker gets at least MIN_BYTES of text
+    return min(jobs, len(sizes), max(2, sum(sizes) // max(MIN_BYTES, 1)))
+
+
+# ----------------------------------------------------------------------------------------------- the plan
+
+
+@dataclass(frozen=True)
+class LoadItem:
+    """One file to read: its resolved path (the run's key), the path as found, whether it was named explicitly."""
+
+    key: Path
+    path: Path
+    explicit: bool
+
+
+@dataclass
+class Unit:
+    """Tasks checked together in one process (tasks sharing a file), with the files they need."""
+
+    index: int  # position in discovery order
+    tasks: list[tuple[TaskShape, Path, str]] = field(default_factory=list)  # (shape, plan root, RobotWare)
+    files: dict[str, LoadItem] = field(default_factory=dict)  # display path → how to read it
+    size: int = 0
+
+
+def _load_items(found: "Discovered") -> list[tuple[Path, Path, bool, int]]:
+    """Every file to read, once, in the order the sequential run reads them: (key, path, explicit, size)."""
+    from rapidlint.engine import _resolve
+
+    seen: set[Path] = set()
+    items = []
+    for plan in found.plans:
+        for path in plan.paths:
+            key = _resolve(path)
+            if key in seen:
+                continue
+            seen.add(key)
+            try:
+                size = path.stat().st_size
+            except OSError:
+                size = 0
+            items.append((key, path, key in found.explicit, size))
+    return items
+
+
+def _shares(items: list[tuple[Path, Path, bool, int]], count: int) -> list[list[LoadItem]]:
+    """Cut the files into ``count`` contiguous shares of about equal size (neighbours usually form one task)."""
+    total = sum(size for *_, size in items) or 1
+    shares: list[list[LoadItem]] = [[] for _ in range(count)]
+    done = 0
+    for key, path, explicit, size in items:
+        index = min(count - 1, int(count * (done + size / 2) / total))
+        shares[index].append(LoadItem(key, path, explicit))
+        done += size
+    return shares
+
+
+# ------------------------------------------------------------------------------------------------ workers
+
+
+class _Worker:
+    """A forked child process and the two pipes to it."""
+
+    def __init__(self, body: Callable[[IO[bytes], IO[bytes]], None], others: list["_Worker"]):
+        to_child_r, to_child_w = os.pipe()
+        from_child_r, from_child_w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: never returns into the caller's stack
+            code = 1
+            try:
+                os.close(to_child_w)
+                os.close(from_child_r)
+                for other in others:
+                    other.close()
+                signal.signal(signal.SIGINT, signal.SIG_DFL)
+                with os.fdopen(to_child_r, "rb") as inbox, os.fdopen(from_child_w, "wb") as outbox:
+                    body(inbox, outbox)
+                code = 0
+            finally:
+                os._exit(code)
+        os.close(to_child_r)
+        os.close(from_child_w)
+        self.pid = pid
+        self.inbox: IO[bytes] | None = os.fdopen(from_child_r, "rb")
+        self.outbox: IO[bytes] | None = os.fdopen(to_child_w, "wb")
+        self.alive = True
+
+    def send(self, message: Any) -> None:
+        if not self.alive or self.outbox is None:
+            return
+        try:
+            pickle.dump(message, self.outbox, protocol=pickle.HIGHEST_PROTOCOL)
+            self.outbox.flush()
+        except (OSError, pickle.PicklingError):
+            self.fail()
+
+    def receive(self) -> Any:
+        """The child's answer, or None when it died or sent something unreadable."""
+        if not self.alive or self.inbox is None:
+            return None
+        try:
+            return pickle.load(self.inbox)
+        except Exception:  # noqa: BLE001 - EOF, a truncated or corrupt answer: the child failed
+            self.fail()
+            return None
+
+    def fail(self) -> None:
+        self.alive = False
+        self.stop(kill=True)
+
+    def close(self) -> None:
+        for stream in (self.inbox, self.outbox):
+            if stream is not None:
+                try:
+                    stream.close()
+                except OSError:  # pragma: no cover
+                    pass
+        self.inbox = self.outbox = None
+
+    def stop(self, *, kill: bool = False) -> None:
+        self.close()
+        if self.pid:
+            if kill:
+                try:
+                    os.kill(self.pid, signal.SIGKILL)
+                except OSError:
+                    pass
+            try:
+                os.waitpid(self.pid, 0)
+            except ChildProcessError:  # pragma: no cover - already reaped
+                pass
+            self.pid = 0
+
+
+# --------------------------------------------------------------------------------------------- one share
+
+
+def _read_share(run: "_Run", share: list[LoadItem]) -> dict[Path, FileOutline | None]:
+    outlines: dict[Path, FileOutline | None] = {}
+    for item in share:
+        pf = run._load(item.path, explicit=item.explicit)
+        outlines[item.key] = FileOutline.of(pf) if pf is not None else None
+    return outlines
+
+
+def _check_units(run: "_Run", units: list[Unit], extra: list["Diagnostic"]) -> list["Diagnostic"]:
+    """Form the units' tasks from the files this process holds (parsing the others), run the rules and filter."""
+    tasks = []
+    for unit in units:
+        for shape, plan_root, robotware in unit.tasks:
+            files = []
+            for display in shape.paths:
+                item = unit.files[display]
+                pf = run.parsed.get(item.key) or run._load(item.path, explicit=item.explicit)
+                if pf is not None:
+                    files.append(pf)
+            if not files:
+                continue
+            task = Task(shape.name, files, shape.entry, shape.discovery, shape.shared, robotware, shape.root)
+            tasks.append(task)
+            run.task_configs[id(task)] = run.resolver.for_path(plan_root)
+    run.tasks.extend(tasks)
+    run._run_rules(tasks)
+    run._failed_analysis_meta()
+    run.raw.extend(extra)
+    return tasks
+
+
+def _owned_filter(run: "_Run", owned: set[str]) -> list["Diagnostic"]:
+    # The sequential filter looks at every parsed file; here only at the files whose tasks this process checked
+    # (another process judges the others' suppressions).
+    run.parsed = {key: pf for key, pf in run.parsed.items() if pf is not None and pf.path in owned}
+    return run._filter()
+
+
+def _child_body(run: "_Run") -> Callable[[IO[bytes], IO[bytes]], None]:
+    def body(inbox: IO[bytes], outbox: IO[bytes]) -> None:
+        from rapidlint.engine import Report
+
+        run.raw = []
+        run.report = Report()
+        errors_before = len(run.host.errors)
+        read: dict[Path, FileOutline | None] = {}
+        while True:
+            message = pickle.load(inbox)
+            if message[0] == "read":
+                read = _read_share(run, message[1])
+                answer: Any = read
+            elif message[0] == "check":
+                units, extra = message[1], message[2]
+                _check_units(run, units, extra)
+                owned = {display for unit in units for display in unit.files}
+                diagnostics = _owned_filter(run, owned)
+                read_paths = {o.path for o in read.values() if o is not None}
+                answer = {
+                    "diagnostics": diagnostics,
+                    "sources": {d: s for d, s in run.report.sources.items() if d in read_paths},
+                    "skipped": run.report.skipped,
+                    "tracebacks": run.report.tracebacks,
+                    "errors": run.host.errors[errors_before:],
+                }
+            else:
+                return
+            pickle.dump(answer, outbox, protocol=pickle.HIGHEST_PROTOCOL)
+            outbox.flush()
+            if message[0] == "check":
+                return
+    return body
+
+
+# ------------------------------------------------------------------------------------------------ the run
+
+
+class ParallelRun:
+    """One run shared out to ``count`` processes (this one included); see the module docstring."""
+
+    def __init__(self, run: "_Run", found: "Discovered", count: int):
+        self.run = run
+        self.found = found
+        self.count = count
+        self.items = _load_items(found)
+        self.sizes = {key: size for key, _, _, size in self.items}
+        self.shares = _shares(self.items, count)
+        self.workers: list[_Worker | None] = [None] * count
+        self.holder: dict[Path, int] = {}  # file → the worker holding its syntax tree
+        self.outlines: dict[Path, FileOutline | None] = {}
+        self.taken_over: set[int] = set()  # workers whose share this process read itself
+
+    def execute(self) -> tuple[list["Diagnostic"], list["TaskSummary"]]:
+        try:
+            return self._execute()
+        finally:
+            for worker in self.workers:
+                if worker is not None:
+                    worker.stop(kill=worker.alive)
+
+    def _execute(self) -> tuple[list["Diagnostic"], list["TaskSummary"]]:
+        run = self.run
+        body = _child_body(run)
+        started: list[_Worker] = []
+        for index in range(1, self.count):
+            worker = _Worker(body, started)
+            started.append(worker)
+            self.workers[index] = worker
+            worker.send(("read", self.shares[index]))
+        self._take(0, _read_share(run, self.shares[0]))
+        for index in range(1, self.count):
+            answer = self.workers[index].receive()
+            if answer is None:
+                self._take_over(index)
+            else:
+                self._take(index, answer)
+
+        shaped = self._shape_tasks()
+        self._skipped_inputs(shaped)
+        units = self._units(shaped)
+        assigned = self._assign(units)
+        extra = self._route_meta(assigned)
+        for index in range(1, self.count):
+            worker = self.workers[index]
+            if worker is not None and worker.alive:
+                worker.send(("check", assigned[index], extra[index]))
+        mine = list(assigned[0])
+        _check_units(run, mine, [])
+        answers = {}
+        for index in range(1, self.count):
+            worker = self.workers[index]
+            answer = worker.receive() if worker is not None else None
+            if answer is None:  # it failed: check its share here (after reading it, for its findings and skips)
+                if index not in self.taken_over:
+                    self._take_over(index)
+                _check_units(run, assigned[index], extra[index])
+                mine.extend(assigned[index])
+            else:
+                answers[index] = answer
+        diagnostics = _owned_filter(run, {display for unit in mine for display in unit.files})
+        return self._merge(diagnostics, answers), self._summaries(shaped)
+
+    # ---------------------------------------------------------------------------------------------- stage 1
+
+    def _take(self, index: int, outlines: dict[Path, FileOutline | None]) -> None:
+        for key, outline in outlines.items():
+            self.outlines[key] = outline
+            if outline is not None:
+                self.holder[key] = index
+
+    def _take_over(self, index: int) -> None:
+        self.taken_over.add(index)
+        self._take(0, _read_share(self.run, self.shares[index]))
+
+    def _shape_tasks(self) -> list[tuple[TaskShape, "Config", str, "TaskPlan", dict[str, LoadItem]]]:
+        """The run's tasks, formed as the sequential run forms them, with how to read each file."""
+        from rapidlint.engine import _resolve
+
+        shaped = []
+        for plan in self.found.plans:
+            outlines = []
+            files: dict[str, LoadItem] = {}
+            for path in plan.paths:
+                key = _resolve(path)
+                outline = self.outlines.get(key)
+                if outline is not None:
+                    outlines.append(outline)
+                    files[outline.path] = LoadItem(key, path, key in self.found.explicit)
+            if not outlines:
+                continue
+            for shape, config, robotware in self.run._shape_tasks(plan, outlines):
+                shaped.append((shape, config, robotware, plan, files))
+        return shaped
+
+    def _skipped_inputs(self, shaped) -> None:
+        """RL002 as the sequential run computes it: per tier, the tasks in order, their enabled rules' needs."""
+        run = self.run
+        rules = run._checked_rules()
+        for tier in run._tiers(rules):
+            tier_rules = [r for r in rules if r.tier is tier]
+            for shape, config, *_ in shaped:
+                inputs = run._inputs_for(config)
+                enabled = config.enabled_codes
+                run.enabled_anywhere |= enabled
+                for rule_cls in tier_rules:
+                    if rule_cls.code in enabled:
+                        run._note_missing_inputs(rule_cls, inputs, shape.paths[0])
+        run._skipped_input_meta()
+
+    # ---------------------------------------------------------------------------------------------- stage 2
+
+    def _units(self, shaped) -> list[Unit]:
+        """Tasks sharing a file, joined (union-find over display paths)."""
+        parent: dict[str, str] = {}
+
+        def find(x: str) -> str:
+            while parent.setdefault(x, x) != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            return x
+
+        for shape, *_ in shaped:
+            first = find(shape.paths[0])
+            for p in shape.paths[1:]:
+                parent[find(p)] = first
+        units: dict[str, Unit] = {}
+        for shape, _config, robotware, plan, files in shaped:
+            root = find(shape.paths[0])
+            unit = units.get(root)
+            if unit is None:
+                unit = units[root] = Unit(len(units))
+            unit.tasks.append((shape, plan.root, robotware))
+            for display in shape.paths:
+                if display not in unit.files:
+                    unit.files[display] = files[display]
+                    unit.size += self.sizes.get(files[display].key, 0)
+        return list(units.values())
+
+    def _assign(self, units: list[Unit]) -> list[list[Unit]]:
+        """Largest first, each to the process that would finish it soonest, counting the files it must parse."""
+        alive = [0] + [i for i in range(1, self.count) if self.workers[i] is not None and self.workers[i].alive]
+        load = {i: 0.0 for i in alive}
+        assigned: list[list[Unit]] = [[] for _ in range(self.count)]
+        for unit in sorted(units, key=lambda u: -u.size):
+            def cost(i: int) -> tuple[float, int]:
+                missing = sum(self.sizes.get(item.key, 0) for item in unit.files.values()
+                              if self.holder.get(item.key) != i)
+                return load[i] + unit.size + REPARSE_WEIGHT * missing, i
+            best = min(alive, key=cost)
+            load[best] = cost(best)[0]
+            assigned[best].append(unit)
+        for share in assigned:  # check in discovery order within each process
+            share.sort(key=lambda u: u.index)
+        return assigned
+
+    def _route_meta(self, assigned: list[list[Unit]]) -> list[list["Diagnostic"]]:
+        """Findings made here (discovery, RL006, RL002) about a file another process owns go to that process."""
+        owner = {display: index for index, share in enumerate(assigned) for unit in share for display in unit.files}
+        extra: list[list[Diagnostic]] = [[] for _ in range(self.count)]
+        kept = []
+        for d in self.run.raw:
+            index = owner.get(d.location.path, 0)
+            (kept if index == 0 else extra[index]).append(d)
+        self.run.raw = kept
+        return extra
+
+    # ------------------------------------------------------------------------------------------------ merge
+
+    def _merge(self, diagnostics: list["Diagnostic"], answers: dict[int, dict]) -> list["Diagnostic"]:
+        run = self.run
+        report = run.report
+        seen = {(d.code, d.location, d.message) for d in diagnostics}
+        merged = list(diagnostics)
+        sources = dict(report.sources)
+        skipped = list(report.skipped)
+        for index in sorted(answers):
+            answer = answers[index]
+            for d in answer["diagnostics"]:
+                key = (d.code, d.location, d.message)
+                if key not in seen:
+                    seen.add(key)
+                    merged.append(d)
+            sources.update(answer["sources"])
+            skipped.extend(answer["skipped"])
+            report.tracebacks.extend(answer["tracebacks"])
+            for error in answer["errors"]:
+                if all(str(error) != str(e) for e in run.host.errors):
+                    run.host.errors.append(error)
+        from rapidlint.engine import _display
+
+        position = {_display(path): i for i, (_, path, _, _) in enumerate(self.items)}
+        report.files = [o.path for key, *_ in self.items if (o := self.outlines.get(key)) is not None]
+        report.sources = {d: sources[d] for d in sorted(sources, key=lambda d: position.get(d, len(position)))}
+        found_skips = len(self.found.skipped)
+        report.skipped = skipped[:found_skips] + sorted(
+            skipped[found_skips:], key=lambda s: position.get(s[0], len(position)))
+        return merged
+
+    def _summaries(self, shaped) -> list["TaskSummary"]:
+        from rapidlint.engine import TaskSummary
+
+        return [TaskSummary(shape.name, shape.discovery, list(shape.paths), robotware)
+                for shape, _config, robotware, *_ in shaped]
