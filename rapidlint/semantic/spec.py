@@ -83,7 +83,8 @@ MotionKind = Annotated[str, AfterValidator(normalise_motion_kind)]
 class SignalRequest(BaseModel):
     """A signal the program must use; ``kind`` (di, do, ai, ao, gi, go) when the kind matters."""
 
-    model_config = ConfigDict(extra="forbid")
+    # defer_build (here and on TaskSpec): a run without a spec never validates one, so it need not build them.
+    model_config = ConfigDict(extra="forbid", defer_build=True)
 
     name: RapidName
     kind: SignalKind | None = None
@@ -109,7 +110,7 @@ class TaskSpec(BaseModel):
         speed_cap: highest TCP speed (mm/s) any move may be programmed with.
     """
 
-    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", populate_by_name=True, defer_build=True)
 
     tools: list[RapidName] = Field(default_factory=list)
     work_objects: list[RapidName] = Field(default_factory=list)
