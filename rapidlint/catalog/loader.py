@@ -3,6 +3,11 @@
 The JSON files in ``data/`` are read once per process (``lru_cache``); a
 catalog for one RobotWare version and one set of extensions is built once and
 then shared, so callers may call :func:`load_catalog` freely.
+
+The validated base entries are also kept in the per-user cache
+(:mod:`rapidlint.catalog.cache`), keyed by the bytes of the data files and of
+the code validating them: a later process unpickles them instead of validating
+the files again, and validates whenever the files (or the models) change.
 """
 
 from __future__ import annotations
@@ -14,6 +19,8 @@ from typing import Any, Iterable, Mapping, NamedTuple, TypeVar
 
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
+from . import cache
+from . import models as _models
 from .catalog import Catalog, Entry
 from .errors import CatalogError
 from .models import ALL_VERSIONS, BuiltinData, CatalogExtension, DataType, Hallucination, Routine
@@ -21,6 +28,7 @@ from .models import ALL_VERSIONS, BuiltinData, CatalogExtension, DataType, Hallu
 DATA_DIR = Path(__file__).parent / "data"
 SCHEMA = 1
 BASE_SOURCE = "base"
+CACHE_NAME = "catalog"
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -46,11 +54,16 @@ def _describe(errors: list[dict[str, Any]], entries: list[Any]) -> str:
     return f"{where}{': ' + path if path else ''}: {first.get('msg', 'invalid')}{more}"
 
 
-def _read_entries(path: Path, model: type[M]) -> tuple[M, ...]:
+def _read_bytes(path: Path) -> bytes:
     try:
-        raw = json.loads(path.read_bytes())
+        return path.read_bytes()
     except OSError as exc:
         raise CatalogError(f"{path.name}: cannot read catalog file: {exc.strerror or exc}") from None
+
+
+def _parse_entries(path: Path, data: bytes, model: type[M]) -> tuple[M, ...]:
+    try:
+        raw = json.loads(data)
     except json.JSONDecodeError as exc:
         raise CatalogError(f"{path.name}:{exc.lineno}:{exc.colno}: invalid JSON: {exc.msg}") from None
     if not isinstance(raw, dict) or raw.get("schema") != SCHEMA or not isinstance(raw.get("entries"), list):
@@ -62,16 +75,55 @@ def _read_entries(path: Path, model: type[M]) -> tuple[M, ...]:
         raise CatalogError(f"{path.name}: {_describe(exc.errors(), entries)}") from None
 
 
+# The data file and model of each field of BaseEntries, in order.
+BASE_FILES: tuple[tuple[str, type[BaseModel]], ...] = (
+    ("instructions.json", Routine),
+    ("functions.json", Routine),
+    ("datatypes.json", DataType),
+    ("data.json", BuiltinData),
+    ("hallucinations.json", Hallucination),
+)
+
+
 @lru_cache(maxsize=1)
 def base_entries() -> BaseEntries:
     """All entries of the shipped data files, validated, for every version."""
-    result = BaseEntries(
-        instructions=_read_entries(DATA_DIR / "instructions.json", Routine),
-        functions=_read_entries(DATA_DIR / "functions.json", Routine),
-        datatypes=_read_entries(DATA_DIR / "datatypes.json", DataType),
-        data=_read_entries(DATA_DIR / "data.json", BuiltinData),
-        hallucinations=_read_entries(DATA_DIR / "hallucinations.json", Hallucination),
-    )
+    return read_base_entries(DATA_DIR)
+
+
+def read_base_entries(data_dir: Path) -> BaseEntries:
+    """The validated entries of the data files in ``data_dir``: from the per-user cache when these very bytes
+    were validated before (by the same models), else read, validated and cached."""
+    files = [(data_dir / name, _read_bytes(data_dir / name), model) for name, model in BASE_FILES]
+    key = _cache_key(files)
+    if key is not None:
+        cached = cache.load(CACHE_NAME, key, _is_base_entries)
+        if cached is not None:
+            return cached
+    result = _validate_base_entries(files)
+    if key is not None:
+        cache.store(CACHE_NAME, key, result)
+    return result
+
+
+def _cache_key(files: list[tuple[Path, bytes, type[BaseModel]]]) -> str | None:
+    """Digest of the data and of the code that validates them (None when that code cannot be read)."""
+    try:
+        code = [Path(__file__).read_bytes(), Path(_models.__file__).read_bytes()]
+    except (OSError, TypeError):  # no readable source (zipped, frozen): validate every time
+        return None
+    schema = f"schema {SCHEMA}; files {[(p.name, m.__name__) for p, _, m in files]}".encode()
+    return cache.cache_key([schema, *code, *(data for _, data, _ in files)])
+
+
+def _is_base_entries(value: object) -> bool:
+    return isinstance(value, BaseEntries) and all(
+        isinstance(items, tuple) and all(type(item) is model for item in items)
+        for items, (_, model) in zip(value, BASE_FILES))
+
+
+def _validate_base_entries(files: list[tuple[Path, bytes, type[BaseModel]]]) -> BaseEntries:
+    result = BaseEntries(*(_parse_entries(path, data, model) for path, data, model in files))
     for name, kind in (("instructions.json", "instruction"), ("functions.json", "function")):
         for r in getattr(result, name.removesuffix(".json")):
             if r.kind != kind:

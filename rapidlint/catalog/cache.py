@@ -1,0 +1,107 @@
+"""A per-user cache of what is costly to derive from files, so that a run does not redo what an earlier one did.
+
+The catalog keeps its validated base entries here (~1 250 entries, ~5 800 pydantic objects): unpickling them is
+faster than reading and validating the JSON files, and their models then need no validator at all
+(``defer_build``). Anything else derived from files can use :func:`load` / :func:`store` the same way.
+
+An entry is stored under a *key*: a digest of everything that decides what validation gives (the caller passes
+the bytes of its data files and of the code that validates them; rapidlint's, pydantic's and Python's versions
+are added here). Any change is a miss, so changed data are always validated again. The cache only ever saves
+time: a file that cannot be read, is corrupt, was written for another key or holds an unexpected object is
+ignored and replaced; a directory that cannot be written is simply not used.
+
+Where: ``$XDG_CACHE_HOME/rapidlint`` (an absolute ``XDG_CACHE_HOME`` only, as the XDG specification asks), else
+``~/.cache/rapidlint``. ``RAPIDLINT_NO_CACHE=1`` turns the cache off. The files are pickles, read back only from
+this per-user directory (created private to the user): whoever can write there can already run code as the user.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import sys
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+NO_CACHE_ENV = "RAPIDLINT_NO_CACHE"
+SUFFIX = ".pickle"
+
+
+def cache_dir() -> Path | None:
+    """The cache directory (not created here), or None when caching is turned off or there is no home."""
+    if os.environ.get(NO_CACHE_ENV, "").strip().lower() not in ("", "0", "false", "no"):
+        return None
+    xdg = os.environ.get("XDG_CACHE_HOME", "")
+    if xdg and os.path.isabs(xdg):
+        return Path(xdg) / "rapidlint"
+    try:
+        return Path.home() / ".cache" / "rapidlint"
+    except (RuntimeError, KeyError):  # no home directory for this user
+        return None
+
+
+def cache_key(parts: Iterable[bytes]) -> str:
+    """The digest of ``parts`` together with the versions of rapidlint, pydantic and Python."""
+    import pydantic
+
+    from rapidlint import __version__
+
+    digest = hashlib.sha256()
+    for part in (__version__.encode(), pydantic.VERSION.encode(), sys.version.encode(), *parts):
+        digest.update(len(part).to_bytes(8, "little"))  # lengths first: parts cannot run into each other
+        digest.update(part)
+    return digest.hexdigest()
+
+
+def _path(name: str, key: str) -> Path | None:
+    directory = cache_dir()
+    return None if directory is None else directory / f"{name}-{key}{SUFFIX}"
+
+
+def load(name: str, key: str, accept: Callable[[Any], bool]) -> Any | None:
+    """The value stored as ``name`` under ``key``, or None (missing, unreadable, corrupt, or ``accept`` says no)."""
+    path = _path(name, key)
+    if path is None:
+        return None
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return None
+    try:
+        stored = pickle.loads(data)
+    except Exception:  # noqa: BLE001 - any damage (truncation, a class that moved, garbage) is just a miss
+        return None
+    if not (isinstance(stored, tuple) and len(stored) == 2 and stored[0] == key):
+        return None
+    value = stored[1]
+    try:
+        return value if accept(value) else None
+    except Exception:  # noqa: BLE001 - an unexpected shape is a miss too
+        return None
+
+
+def store(name: str, key: str, value: Any) -> None:
+    """Store ``value`` as ``name`` under ``key``, replacing older keys' files of ``name``; never raises."""
+    path = _path(name, key)
+    if path is None:
+        return
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        path.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
+        tmp.write_bytes(pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL))
+        os.replace(tmp, path)  # atomic: a concurrent reader sees the old file or the new one, never half of one
+    except Exception:  # noqa: BLE001 - unwritable, full or odd: go on without a cache
+        try:
+            tmp.unlink(missing_ok=True)
+        except OSError:
+            pass
+        return
+    for old in path.parent.glob(f"{name}-*{SUFFIX}"):
+        # only this name's files ("catalog-<64 hex digits>.pickle"), not those of a name it is a prefix of
+        digits = old.name[len(name) + 1 : -len(SUFFIX)]
+        if old != path and len(digits) == len(key) and all(c in "0123456789abcdef" for c in digits):
+            try:
+                old.unlink()
+            except OSError:
+                pass
