@@ -133,10 +133,9 @@ class PluginHost:
 
         eps = sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda ep: ep.name)
         core_found = False
+        described: dict[int, tuple[str | None, str | None]] = {}  # id(distribution) → (name, version)
         for ep in eps:
-            dist = getattr(ep, "dist", None)
-            dist_name = dist.metadata["Name"] if dist is not None else None
-            version = dist.version if dist is not None else None
+            dist_name, version = _name_and_version(getattr(ep, "dist", None), described)
             core = _normalise(dist_name or "") == CORE_OWNER and ep.name.startswith("rapidlint.")
             core_found = core_found or core
             if ep.name in self.infos or self.pm.is_blocked(ep.name):
@@ -397,6 +396,18 @@ def _load_spec(path: Path) -> Any:
     from rapidlint.semantic.spec import load_spec
 
     return load_spec(path)
+
+
+def _name_and_version(dist: Any, described: dict[int, tuple[str | None, str | None]]
+                      ) -> tuple[str | None, str | None]:
+    """A distribution's name and version; its metadata file is parsed once for all of its entry points."""
+    if dist is None:
+        return None, None
+    found = described.get(id(dist))
+    if found is None:
+        metadata = dist.metadata
+        found = described[id(dist)] = (metadata["Name"], metadata["Version"])
+    return found
 
 
 def _normalise(name: str) -> str:
