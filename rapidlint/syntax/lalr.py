@@ -1,6 +1,6 @@
-"""A lean LALR(1) driver over the parse tables lark builds from ``rapid.lark``.
+"""A lean LALR(1) driver over the parse tables lark builds from ``rapid.lark`` (see :mod:`.tables`).
 
-lark computes the tables and the tree-building callbacks; this module only runs them. lark's own driver
+lark computes the tables; this module turns each rule into a tree-building callback and runs them. lark's own driver
 re-checks an assertion that compares grammar rules by value on every reduction and wraps every token in
 interactive-parser bookkeeping; on the corpus those two cost more than the parse itself (measured: 2.3 s vs 0.8 s
 for 59 000 lines). The driver here keeps the state as two plain lists, which also makes the snapshots that error
@@ -12,10 +12,8 @@ from __future__ import annotations
 import sys
 from typing import Iterable
 
-from lark import Lark
-from lark.parsers.lalr_analysis import Shift
-
 from rapidlint.syntax.lexer import Tok
+from rapidlint.syntax.tables import GrammarTables, RuleShape
 
 
 class ParseFailure(Exception):
@@ -67,16 +65,16 @@ def _spliced(children: list, splice: tuple[int, ...]) -> list:
     return out
 
 
-def _make_callback(rule, builder):
+def _make_callback(rule: RuleShape, builder):
     """The reduction callback of one grammar rule, calling the builder method named after its alias or origin.
 
     This does what lark's tree builder does for the features the grammar uses — ``_rule`` and repetition helpers
     are spliced into their parent, ``?rule`` with one child passes the child through — without building lark
     ``Tree`` objects for the inlined rules (about half of all reductions).
     """
-    origin = str(rule.origin.name)
-    splice = tuple(i for i, sym in enumerate(rule.expansion) if not sym.is_term and str(sym.name).startswith("_"))
-    expand1 = bool(rule.options.expand1) and not rule.alias  # as lark: an aliased alternative is never inlined
+    origin = rule.origin
+    splice = rule.inlined
+    expand1 = rule.expand1
 
     if origin.startswith("_"):
         if splice and splice[0] == 0:
@@ -93,7 +91,7 @@ def _make_callback(rule, builder):
                 return _Inline(None, children)
         return inline_callback
 
-    target = getattr(builder, str(rule.alias or origin), None)
+    target = getattr(builder, rule.alias or origin, None)
     if target is None:
         if not expand1:
             raise TypeError(f"the tree builder has no method for grammar rule {rule.alias or origin!r}")
@@ -120,26 +118,15 @@ def _single_child_only(children):
 class Tables:
     """Action table with the reductions pre-resolved to (size, callback, goto-symbol) triples."""
 
-    def __init__(self, lark: Lark, builder) -> None:
-        table = lark.parser.parser._parse_table  # lark.parsers.lalr_parser.LALR_Parser's table
-        self.start_states = dict(table.start_states)
-        self.end_states = dict(table.end_states)
-        callbacks: dict[int, object] = {}
+    def __init__(self, grammar: GrammarTables, builder) -> None:
+        self.start_states = dict(grammar.start_states)
+        self.end_states = dict(grammar.end_states)
+        reductions = [(rule.size, _make_callback(rule, builder), sys.intern(rule.origin)) for rule in grammar.rules]
         states: dict[int, dict[str, tuple]] = {}
-        for state, actions in table.states.items():
-            row = {}
-            for term, (action, arg) in actions.items():
-                # lark's symbol names are lark Token objects; plain str keys avoid Token.__eq__ on every lookup.
-                term = sys.intern(str(term))
-                if action is Shift:
-                    row[term] = (True, arg)
-                else:
-                    cb = callbacks.get(id(arg))
-                    if cb is None:
-                        cb = callbacks[id(arg)] = _make_callback(arg, builder)
-                    origin = sys.intern(str(arg.origin.name))
-                    row[term] = (False, (len(arg.expansion), cb, origin))
-            states[state] = row
+        for state, actions in grammar.states.items():
+            # interned keys: the tokenizer's type names are interned too, so lookups compare by identity
+            states[state] = {sys.intern(symbol): (True, arg) if shift else (False, reductions[arg])
+                             for symbol, (shift, arg) in actions.items()}
         self.states = states
 
 

@@ -57,13 +57,11 @@ _OPERATOR_TYPES = {
 }
 
 
-def punctuation_types(terminals) -> dict[str, str]:
-    """Map each literal punctuation string of the grammar to its terminal name (lark names anonymous ones)."""
+def punctuation_types(grammar_punctuation: dict[str, str]) -> dict[str, str]:
+    """Map each literal punctuation string to its terminal name: the grammar's, plus other languages' operators."""
     types = dict(_OPERATOR_TYPES)
-    for term in terminals:
-        pattern = term.pattern
-        if pattern.type == "str" and not pattern.value[:1].isalpha():
-            types.setdefault(pattern.value, term.name)
+    for text, name in grammar_punctuation.items():
+        types.setdefault(text, name)
     return types
 
 

@@ -11,10 +11,6 @@ from __future__ import annotations
 
 import threading
 from dataclasses import dataclass, field
-from functools import lru_cache
-from pathlib import Path
-
-from lark import Lark
 
 from rapidlint.source import SourceFile
 from rapidlint.syntax import ast
@@ -22,9 +18,8 @@ from rapidlint.syntax.build import AstBuilder
 from rapidlint.syntax.lalr import ParseFailure, Tables, run
 from rapidlint.syntax.lexer import punctuation_types, tokenize
 from rapidlint.syntax.problems import SyntaxProblem
+from rapidlint.syntax.tables import grammar_tables
 
-GRAMMAR_PATH = Path(__file__).with_name("rapid.lark")
-START_SYMBOLS = ["start", "module_open", "module_items", "routine_chunk"]
 
 
 @dataclass(slots=True)
@@ -44,21 +39,11 @@ class RapidParser:
 
     def __init__(self) -> None:
         self.builder = AstBuilder()
-        # lark builds the LALR tables and the tree-building callbacks; tokenizing and driving are ours
-        # (see lexer.py and lalr.py for why).
-        lark = Lark(
-            GRAMMAR_PATH.read_text(encoding="utf-8"),
-            parser="lalr",
-            lexer="basic",
-            start=START_SYMBOLS,
-            keep_all_tokens=True,
-            maybe_placeholders=False,
-            # lark keys the cached tables by a hash of grammar and options, in the temp directory: building
-            # them costs ~0.16 s at every start (measured), loading them a few ms.
-            cache=True,
-        )
-        self.tables = Tables(lark, self.builder)
-        self.punct_types = punctuation_types(lark.terminals)
+        # lark builds the LALR tables (cached, see tables.py); tokenizing and driving are ours (see lexer.py and
+        # lalr.py for why).
+        grammar = grammar_tables()
+        self.tables = Tables(grammar, self.builder)
+        self.punct_types = punctuation_types(grammar.punctuation)
 
     def tokens(self, text: str, start: int = 0, end: int | None = None):
         return tokenize(text, self.punct_types, start, end)
@@ -96,8 +81,3 @@ def parse(source: SourceFile) -> ParseResult:
 def parse_text(text: str, path: str = "<memory>") -> ParseResult:
     """Convenience for tests and the library API: parse RAPID given as a string."""
     return parse(SourceFile.from_text(text, path))
-
-
-@lru_cache(maxsize=1)
-def grammar_text() -> str:
-    return GRAMMAR_PATH.read_text(encoding="utf-8")
