@@ -17,13 +17,13 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Iterable, Mapping, NamedTuple, TypeVar
 
-from pydantic import BaseModel, TypeAdapter, ValidationError
+from pydantic import BaseModel, ValidationError
 
 from . import cache
 from . import models as _models
 from .catalog import Catalog, Entry
 from .errors import CatalogError
-from .models import ALL_VERSIONS, BuiltinData, CatalogExtension, DataType, Hallucination, Routine
+from .models import ALL_VERSIONS, BuiltinData, CatalogExtension, DataType, Hallucination, ParamSlot, Routine
 
 DATA_DIR = Path(__file__).parent / "data"
 SCHEMA = 1
@@ -69,6 +69,8 @@ def _parse_entries(path: Path, data: bytes, model: type[M]) -> tuple[M, ...]:
     if not isinstance(raw, dict) or raw.get("schema") != SCHEMA or not isinstance(raw.get("entries"), list):
         raise CatalogError(f"{path.name}: expected an object with \"schema\": {SCHEMA} and a list \"entries\"")
     entries = raw["entries"]
+    from pydantic import TypeAdapter  # here: a run that finds the entries in the cache never needs it
+
     try:
         return tuple(TypeAdapter(list[model]).validate_python(entries))
     except ValidationError as exc:
@@ -106,14 +108,25 @@ def read_base_entries(data_dir: Path) -> BaseEntries:
     return result
 
 
-def _cache_key(files: list[tuple[Path, bytes, type[BaseModel]]]) -> str | None:
-    """Digest of the data and of the code that validates them (None when that code cannot be read)."""
+def _validating_code() -> tuple[bytes, ...] | None:
+    """The source of the code that validates the entries (this module and the models), or None if unreadable."""
     try:
-        code = [Path(__file__).read_bytes(), Path(_models.__file__).read_bytes()]
+        return Path(__file__).read_bytes(), Path(_models.__file__).read_bytes()
     except (OSError, TypeError):  # no readable source (zipped, frozen): validate every time
         return None
+
+
+# Read at import, not when a key is needed: a process must not store what its (older) code validated under the
+# key of source that changed on disk since it started.
+_VALIDATING_CODE = _validating_code()
+
+
+def _cache_key(files: list[tuple[Path, bytes, type[BaseModel]]]) -> str | None:
+    """Digest of the data and of the code that validates them (None when that code cannot be read)."""
+    if _VALIDATING_CODE is None:
+        return None
     schema = f"schema {SCHEMA}; files {[(p.name, m.__name__) for p, _, m in files]}".encode()
-    return cache.cache_key([schema, *code, *(data for _, data, _ in files)])
+    return cache.cache_key([schema, *_VALIDATING_CODE, *(data for _, data, _ in files)])
 
 
 def _is_base_entries(value: object) -> bool:
@@ -124,6 +137,7 @@ def _is_base_entries(value: object) -> bool:
 
 def _validate_base_entries(files: list[tuple[Path, bytes, type[BaseModel]]]) -> BaseEntries:
     result = BaseEntries(*(_parse_entries(path, data, model) for path, data, model in files))
+    result = result._replace(**_share_equal_parameters(result.instructions, result.functions))
     for name, kind in (("instructions.json", "instruction"), ("functions.json", "function")):
         for r in getattr(result, name.removesuffix(".json")):
             if r.kind != kind:
@@ -134,6 +148,38 @@ def _validate_base_entries(files: list[tuple[Path, bytes, type[BaseModel]]]) -> 
             raise CatalogError(f"hallucinations.json: {h.name} is listed twice")
         seen.add(h.name.lower())
     return result
+
+
+def _share_equal_parameters(instructions: tuple[Routine, ...], functions: tuple[Routine, ...]
+                            ) -> dict[str, tuple[Routine, ...]]:
+    """The routines with each distinct parameter and parameter slot as one object shared by all that have it.
+
+    Routines repeat the same parameters (``Speed:speeddata``, ``\\WObj:wobjdata`` ...): the 2 343 parameters in
+    2 086 slots are 880 and 823 distinct ones. Shared, the cached catalog unpickles in about half the time. The
+    models are frozen, so sharing cannot be noticed; objects are shared only when their fields *and* the fields
+    they were given explicitly are equal.
+    """
+    shared: dict[tuple[BaseModel, frozenset[str]], Any] = {}
+
+    def one(item: Any) -> Any:
+        return shared.setdefault((item, frozenset(item.model_fields_set)), item)
+
+    def slot_of(slot: ParamSlot) -> ParamSlot:
+        alternatives = tuple(one(p) for p in slot.alternatives)
+        if any(a is not b for a, b in zip(alternatives, slot.alternatives)):
+            slot = slot.model_copy(update={"alternatives": alternatives})
+        return one(slot)
+
+    def routines(items: tuple[Routine, ...]) -> tuple[Routine, ...]:
+        out = []
+        for routine in items:
+            params = tuple(slot_of(s) for s in routine.params)
+            if any(a is not b for a, b in zip(params, routine.params)):
+                routine = routine.model_copy(update={"params": params})
+            out.append(routine)
+        return tuple(out)
+
+    return {"instructions": routines(instructions), "functions": routines(functions)}
 
 
 def load_extension_file(path: str | Path) -> CatalogExtension:

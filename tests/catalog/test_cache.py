@@ -147,3 +147,17 @@ def test_storing_a_new_key_removes_only_that_names_older_files(cache_home):
     assert names == ["tables", "tables-extra"]
     assert cache.load("tables", cache.cache_key([b"2"]), lambda v: True) == "new"
     assert cache.load("tables", cache.cache_key([b"1"]), lambda v: True) is None
+
+
+def test_equal_parameters_are_shared_and_entries_equal_plain_validation(cache_home, data_dir):
+    from rapidlint.catalog import Routine
+
+    for entries in (loader.read_base_entries(data_dir), loader.read_base_entries(data_dir)):  # fresh, cached
+        by_name = {r.name: r for r in entries.instructions}
+        assert by_name["MoveL"].param("Speed") is by_name["MoveJ"].param("Speed")
+        raw = json.loads((data_dir / "instructions.json").read_text(encoding="utf-8"))["entries"]
+        plain = [Routine.model_validate(e) for e in raw]
+        assert plain == list(entries.instructions)
+        assert [r.model_fields_set for r in plain] == [r.model_fields_set for r in entries.instructions]
+        assert [s.model_fields_set for r in plain for s in r.params] == \
+            [s.model_fields_set for r in entries.instructions for s in r.params]
