@@ -26,6 +26,7 @@ from typing import Any, Callable, Iterable
 
 NO_CACHE_ENV = "RAPIDLINT_NO_CACHE"
 SUFFIX = ".pickle"
+KEEP = 4  # files kept per name (see store)
 
 
 def cache_dir() -> Path | None:
@@ -82,7 +83,9 @@ def load(name: str, key: str, accept: Callable[[Any], bool]) -> Any | None:
 
 
 def store(name: str, key: str, value: Any) -> None:
-    """Store ``value`` as ``name`` under ``key``, replacing older keys' files of ``name``; never raises."""
+    """Store ``value`` as ``name`` under ``key``; never raises. Of ``name``'s files only the :data:`KEEP` most
+    recently written stay, so that two installations (a virtualenv and a pre-commit one, two checkouts) that
+    alternate do not keep replacing each other's file."""
     path = _path(name, key)
     if path is None:
         return
@@ -97,11 +100,22 @@ def store(name: str, key: str, value: Any) -> None:
         except OSError:
             pass
         return
-    for old in path.parent.glob(f"{name}-*{SUFFIX}"):
+    _prune(path, name, len(key))
+
+
+def _prune(written: Path, name: str, key_length: int) -> None:
+    """Remove all but the newest files of ``name``; the one just ``written`` always stays."""
+    others = []
+    for file in written.parent.glob(f"{name}-*{SUFFIX}"):
         # only this name's files ("catalog-<64 hex digits>.pickle"), not those of a name it is a prefix of
-        digits = old.name[len(name) + 1 : -len(SUFFIX)]
-        if old != path and len(digits) == len(key) and all(c in "0123456789abcdef" for c in digits):
+        digits = file.name[len(name) + 1 : -len(SUFFIX)]
+        if file != written and len(digits) == key_length and all(c in "0123456789abcdef" for c in digits):
             try:
-                old.unlink()
+                others.append((file.stat().st_mtime_ns, file))
             except OSError:
                 pass
+    for _, old in sorted(others, reverse=True)[KEEP - 1 :]:
+        try:
+            old.unlink()
+        except OSError:
+            pass
