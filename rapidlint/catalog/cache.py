@@ -26,7 +26,6 @@ from typing import Any, Callable, Iterable
 
 NO_CACHE_ENV = "RAPIDLINT_NO_CACHE"
 SUFFIX = ".pickle"
-KEEP = 4  # files kept per name (see store)
 
 
 def cache_dir() -> Path | None:
@@ -83,9 +82,7 @@ def load(name: str, key: str, accept: Callable[[Any], bool]) -> Any | None:
 
 
 def store(name: str, key: str, value: Any) -> None:
-    """Store ``value`` as ``name`` under ``key``; never raises. Of ``name``'s files only the :data:`KEEP` most
-    recently written stay, so that two installations (a virtualenv and a pre-commit one, two checkouts) that
-    alternate do not keep replacing each other's file."""
+    """Store ``value`` as ``name`` under ``key``, replacing older keys' files of ``name``; never raises."""
     path = _path(name, key)
     if path is None:
         return
@@ -100,22 +97,11 @@ def store(name: str, key: str, value: Any) -> None:
         except OSError:
             pass
         return
-    _prune(path, name, len(key))
-
-
-def _prune(written: Path, name: str, key_length: int) -> None:
-    """Remove all but the newest files of ``name``; the one just ``written`` always stays."""
-    others = []
-    for file in written.parent.glob(f"{name}-*{SUFFIX}"):
+    for old in path.parent.glob(f"{name}-*{SUFFIX}"):
         # only this name's files ("catalog-<64 hex digits>.pickle"), not those of a name it is a prefix of
-        digits = file.name[len(name) + 1 : -len(SUFFIX)]
-        if file != written and len(digits) == key_length and all(c in "0123456789abcdef" for c in digits):
+        digits = old.name[len(name) + 1 : -len(SUFFIX)]
+        if old != path and len(digits) == len(key) and all(c in "0123456789abcdef" for c in digits):
             try:
-                others.append((file.stat().st_mtime_ns, file))
+                old.unlink()
             except OSError:
                 pass
-    for _, old in sorted(others, reverse=True)[KEEP - 1 :]:
-        try:
-            old.unlink()
-        except OSError:
-            pass

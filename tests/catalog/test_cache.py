@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import pickle
 import shutil
 from pathlib import Path
@@ -70,7 +69,7 @@ def test_changed_data_are_validated_again(cache_home, data_dir, monkeypatch):
     changed = loader.read_base_entries(data_dir)
     assert calls == [1]
     assert next(r for r in changed.instructions if r.name == "MoveL").notes == "changed by the test"
-    assert len(_cached_files(cache_home)) == 2  # the old key's file stays (another installation may use it)
+    assert len(_cached_files(cache_home)) == 1  # the old key's file was replaced
 
 
 def test_invalid_data_raise_although_older_data_are_cached(cache_home, data_dir):
@@ -140,16 +139,14 @@ def test_keys_differ_when_any_part_differs():
     assert cache.cache_key([b"x"]) == cache.cache_key([b"x"]) != cache.cache_key([b"y"])
 
 
-def test_only_the_newest_files_of_a_name_are_kept(cache_home):
-    keys = [cache.cache_key([str(i).encode()]) for i in range(cache.KEEP + 1)]
-    cache.store("tables-extra", keys[0], "another name")
-    for age, key in enumerate(keys[: cache.KEEP]):
-        cache.store("tables", key, key)
-        os.utime(cache_home / f"tables-{key}{cache.SUFFIX}", ns=(10**18 + age, 10**18 + age))  # oldest first
-    cache.store("tables", keys[-1], keys[-1])
-    kept = [key for key in keys if cache.load("tables", key, lambda v: True) == key]
-    assert kept == keys[1:]  # the oldest went
-    assert cache.load("tables-extra", keys[0], lambda v: True) == "another name"  # a name it prefixes is left alone
+def test_storing_a_new_key_removes_only_that_names_older_files(cache_home):
+    cache.store("tables", cache.cache_key([b"1"]), "old")
+    cache.store("tables-extra", cache.cache_key([b"1"]), "another name")
+    cache.store("tables", cache.cache_key([b"2"]), "new")
+    names = sorted(p.name.rsplit("-", 1)[0] for p in cache_home.iterdir())
+    assert names == ["tables", "tables-extra"]
+    assert cache.load("tables", cache.cache_key([b"2"]), lambda v: True) == "new"
+    assert cache.load("tables", cache.cache_key([b"1"]), lambda v: True) is None
 
 
 def test_equal_parameters_are_shared_and_entries_equal_plain_validation(cache_home, data_dir):
