@@ -277,19 +277,36 @@ def corpus_rows(args, rows: list[Row], results: dict) -> None:
         rows.append(Row(section, "whole corpus", "skipped", note="../shared/corpus/rapid not present"))
         return
     from rapidlint.engine import Linter
+    from rapidlint.parallel import available_cores
 
+    cores = available_cores()
     linter = Linter(no_plugins=True)
     report = linter.lint_paths([CORPUS])
     files = len(report.files)
     lines = sum(src.lines.line_count for src in report.sources.values())
-    inproc = time_call(lambda: linter.lint_paths([CORPUS]), args.repeats)
-    cli = time_proc(rapidlint_cmd("check", str(CORPUS), "--statistics", "-q"), args.repeats, env=_env())
     name = f"{files} files, {lines} lines, default rules (no cell)"
-    rows.append(Row(section, f"{name}, in-process (warm)", fmt_s(inproc.wall), fmt_s(inproc.cpu), fmt_mem(inproc),
-                    "< 2 s", note=f"{files / inproc.wall:.0f} files/s, {lines / inproc.wall:,.0f} lines/s"))
-    rows.append(Row(section, f"{name}, command", fmt_s(cli.wall), fmt_s(cli.cpu), fmt_mem(cli), "< 2 s",
-                    note=f"{files / cli.wall:.0f} files/s, {lines / cli.wall:,.0f} lines/s"))
-    results["corpus"] = {"files": files, "lines": lines, "inprocess": inproc.__dict__, "command": cli.__dict__}
+    results["corpus"] = {"files": files, "lines": lines, "cores": cores}
+
+    def rates(t: Timing) -> str:
+        return f"{files / t.wall:.0f} files/s, {lines / t.wall:,.0f} lines/s"
+
+    inproc = time_call(lambda: linter.lint_paths([CORPUS]), args.repeats)
+    rows.append(Row(section, f"{name}, in-process, one process (warm)", fmt_s(inproc.wall), fmt_s(inproc.cpu),
+                    fmt_mem(inproc), note=rates(inproc)))
+    results["corpus"]["inprocess"] = inproc.__dict__
+    if cores > 1:
+        shared = Linter(no_plugins=True, jobs=0)
+        par = time_call(lambda: shared.lint_paths([CORPUS]), args.repeats)
+        rows.append(Row(section, f"  in-process, jobs = {cores} (one per core)", fmt_s(par.wall),
+                        fmt_s(par.cpu) + "*", fmt_mem(par), "< 2 s",
+                        note=f"{rates(par)}; {inproc.wall / par.wall:.2f}× one process"))
+        results["corpus"]["inprocess_jobs"] = par.__dict__
+    one = time_proc(rapidlint_cmd("check", str(CORPUS), "--statistics", "-q", "-j", "1"), args.repeats, env=_env())
+    rows.append(Row(section, f"{name}, command, -j 1", fmt_s(one.wall), fmt_s(one.cpu), fmt_mem(one), note=rates(one)))
+    cli = time_proc(rapidlint_cmd("check", str(CORPUS), "--statistics", "-q"), args.repeats, env=_env())
+    rows.append(Row(section, f"{name}, command (default: one process per core)", fmt_s(cli.wall), fmt_s(cli.cpu),
+                    fmt_mem(cli), "< 2 s", note=f"{rates(cli)}; {one.wall / cli.wall:.2f}× -j 1"))
+    results["corpus"].update(command_one=one.__dict__, command=cli.__dict__)
 
 
 def _execution_available() -> str | None:
@@ -479,6 +496,13 @@ def _profile_split(text: str, linter) -> None:
 # ------------------------------------------------------------------------------------------------------ main
 
 
+def ensure_bytecode() -> None:
+    """Compile the package's modules, as installing rapidlint does (pip compiles on install): otherwise a checkout
+    run with PYTHONDONTWRITEBYTECODE=1 compiles every module again at every start (~0.15 s of each command)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(REPO / "rapidlint")], capture_output=True,
+                   check=False)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5, help="repeats per row (median), default 5")
@@ -492,6 +516,7 @@ def main() -> int:
         args.repeats = min(args.repeats, 3)
         args.peer_repeats = 1
     os.environ.setdefault("RAPIDLINT_NO_PLUGINS", "1")
+    ensure_bytecode()
     from rapidlint import __version__
 
     load0 = os.getloadavg()[0]
@@ -507,8 +532,9 @@ def main() -> int:
     load1 = os.getloadavg()[0]
     print(f"rapidlint {__version__} benchmark — Python {platform.python_version()}, {os.cpu_count()} CPUs, "
           f"load average {load0:.1f} at start, {load1:.1f} at end; {elapsed:.0f} s in all")
-    print("median over repeats; cpu = user + system time of the process; peak memory: heap = tracemalloc peak "
-          "of the call, rss = the command's max resident set\n")
+    print("median over repeats; cpu = user + system time of the process (*: of this process only, its workers "
+          "not counted; commands count their workers); peak memory: heap = tracemalloc peak of the call in this "
+          "process, rss = the command's max resident set (main process)\n")
     order = ["generated", "real corpus", "execution tier", "command start-up", "growth"]
     rows.sort(key=lambda r: next(i for i, p in enumerate(order) if r.section.startswith(p)))
     print_table(rows)
