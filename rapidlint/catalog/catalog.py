@@ -195,26 +195,30 @@ class Catalog:
     def reference_problems(self) -> list[str]:
         """Type names used by entries that no catalogued type defines (empty when consistent)."""
         problems: list[str] = []
+        unknown_in: dict[str, list[str]] = {}  # type expression → its unknown names (a few hundred expressions)
 
-        def check(where: str, typename: str) -> None:
-            for t in typename.split("|"):
-                if self.datatype(t) is None:
-                    problems.append(f"{where} uses unknown type {t!r}")
+        def check(typename: str, *where: str) -> None:
+            # ``where`` in parts: the text is only joined for a problem
+            names = unknown_in.get(typename)
+            if names is None:
+                names = unknown_in[typename] = [t for t in typename.split("|") if self.datatype(t) is None]
+            if names:
+                problems.extend(f"{''.join(where)} uses unknown type {t!r}" for t in names)
 
         for r in (*self.instructions.values(), *self.functions.values()):
             for slot in r.params:
                 for p in slot.alternatives:
-                    check(f"{r.name}\\{p.name}", p.type)
+                    check(p.type, r.name, "\\", p.name)
             if r.returns:
-                check(f"{r.name} (return)", r.returns)
+                check(r.returns, r.name, " (return)")
         for dt in self.datatypes.values():
             if dt.kind == "alias":
                 if self.base_type(dt.name) is None:
                     problems.append(f"alias {dt.name} -> {dt.alias_of} does not resolve")
             for c in dt.components:
-                check(f"{dt.name}.{c.name}", c.type)
+                check(c.type, dt.name, ".", c.name)
         for d in self.data.values():
-            check(f"data {d.name}", d.type)
+            check(d.type, "data ", d.name)
         return problems
 
     # -- statistics -----------------------------------------------------------------------
