@@ -135,11 +135,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     verbose = getattr(args, "verbose", False)
     _skip_final_collection()
-    # Start-up allocates tens of thousands of long-lived objects (modules, classes, pydantic schemas); the cyclic
-    # collector would scan them again and again without finding garbage. The server (mcp) runs for long: not there.
-    pause_gc = gc.isenabled() and args.command != "mcp"
-    if pause_gc:
-        gc.disable()
+    if args.command != "mcp":  # the server runs for long: its start-up does not matter
+        _START_UP.pause_collector()
     try:
         return _dispatch(args)
     except KeyboardInterrupt:
@@ -161,8 +158,38 @@ def main(argv: Sequence[str] | None = None) -> int:
         _err(f"internal error: {type(exc).__name__}: {exc} (this is a bug in rapidlint; -v shows the traceback)")
         return 2
     finally:
-        if pause_gc:
-            gc.enable()
+        _START_UP.done()
+
+
+class _StartUp:
+    """The cyclic garbage collector paused while a command starts up.
+
+    Start-up allocates tens of thousands of long-lived objects (modules, classes, pydantic schemas); the collector
+    would scan them again and again without finding garbage (~15 ms of a ``check``). :meth:`done` is called when
+    the real work begins: the objects of the start-up are moved to the oldest generation in one step (as the
+    engine does after a run, see ``rapidlint.engine``), and the collector runs again, so that repeated runs (the
+    passes of ``--fix``) have their cyclic garbage collected.
+    """
+
+    def __init__(self) -> None:
+        self.paused = False
+
+    def pause_collector(self) -> None:
+        if gc.isenabled():
+            gc.disable()
+            self.paused = True
+
+    def done(self) -> None:
+        if not self.paused:
+            return
+        self.paused = False
+        if gc.get_freeze_count() == 0:  # someone else's freeze is left alone
+            gc.freeze()
+            gc.unfreeze()
+        gc.enable()
+
+
+_START_UP = _StartUp()
 
 
 def _skip_final_collection() -> None:
@@ -275,6 +302,7 @@ def _check(args: argparse.Namespace) -> int:
                             quiet=args.quiet, unsafe_fixes=args.unsafe_fixes, fix_mode=args.fix)
     formatter = formats[fmt_name](options)
     fail_on = args.fail_on or base_config.fail_on
+    _START_UP.done()
 
     if use_stdin:
         data = sys.stdin.buffer.read()
