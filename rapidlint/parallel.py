@@ -5,14 +5,17 @@ Workers are forked from the running process, so the parser tables, catalog, conf
 already and a worker costs a few milliseconds. Tasks can only be formed once their files are parsed (a directory
 of programs is split by where ``PROC main`` is defined), so a run goes in two stages:
 
-1. **read** — the files, in discovery order, are cut into one contiguous share per worker, balanced by size (the
-   main process is worker 0). Each worker reads and parses its share, keeps the syntax trees and answers with
-   each file's :class:`~rapidlint.task.FileOutline`.
+1. **read** — the files, in discovery order, are cut into contiguous chunks (several per worker) that the
+   workers (the main process is worker 0) take one at a time from a shared queue, so a worker that meets dense
+   code takes fewer chunks: text size alone balanced the corpus badly (one process parsed 40 % longer than the
+   other). Each worker reads and parses its chunks, keeps the syntax trees and answers with each file's
+   :class:`~rapidlint.task.FileOutline` and the time its parse took.
 2. **check** — the main process forms the tasks from the outlines, exactly as the sequential run does, and groups
    tasks that share a file: a module serving two programs must have its suppressions and file-scope findings
-   judged in one place. Each group goes to the worker that holds most of its text (it parses what it lacks);
-   every worker runs the rules, filters its findings as the sequential run does and sends back findings, sources
-   and bookkeeping, which the main process merges in discovery order.
+   judged in one place. Groups are handed out largest first, each to the worker that would finish it soonest —
+   counting, from the measured parse times, the files it would have to parse again; every worker runs the rules,
+   filters its findings as the sequential run does and sends back findings, sources and bookkeeping, which the
+   main process merges in discovery order.
 
 What must see every task at once stays in the main process: the ``RL002`` summary of skipped rules (computed from
 the tasks' configurations before the check stage and handed to the worker that owns its file), discovery's own
@@ -28,6 +31,8 @@ from __future__ import annotations
 import os
 import pickle
 import signal
+import struct
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, Callable
@@ -43,8 +48,11 @@ if TYPE_CHECKING:  # pragma: no cover
 # Below this much source text a second process does not pay for itself: forking, sending the findings and sources
 # back and the idle wait at the stage barrier cost ~20 ms, while 256 KB (~6 000 lines) take ~0.3 s to check.
 MIN_BYTES = 256 * 1024
-# Parsing a file again costs about half of checking it (the parser is about half of a run, measured on the corpus).
-REPARSE_WEIGHT = 0.5
+# Checking a file's tasks costs about 1.2 times parsing it (measured on the corpus: parse 1.1 s, rules 1.3 s).
+CHECK_PER_PARSE = 1.2
+# Chunks of the read stage per worker: more balance better, fewer split fewer tasks across workers.
+CHUNKS_PER_WORKER = 6
+_CHUNK_INDEX = struct.Struct("<I")  # one queue entry; 4 bytes, far below the pipe's atomic-write size
 # Hooks whose implementations see the tasks of the whole run; a third-party plugin implementing one keeps the
 # run in one process.
 WHOLE_RUN_HOOKS = ("rapidlint_session_start", "rapidlint_session_finish")
@@ -93,7 +101,7 @@ class Unit:
     index: int  # position in discovery order
     tasks: list[tuple[TaskShape, Path, str]] = field(default_factory=list)  # (shape, plan root, RobotWare)
     files: dict[str, LoadItem] = field(default_factory=dict)  # display path → how to read it
-    size: int = 0
+    parse_time: float = 0.0  # of its files, as measured in the read stage
 
 
 def _load_items(found: "Discovered") -> list[tuple[Path, Path, bool, int]]:
@@ -116,16 +124,38 @@ def _load_items(found: "Discovered") -> list[tuple[Path, Path, bool, int]]:
     return items
 
 
-def _shares(items: list[tuple[Path, Path, bool, int]], count: int) -> list[list[LoadItem]]:
-    """Cut the files into ``count`` contiguous shares of about equal size (neighbours usually form one task)."""
+def _chunks(items: list[tuple[Path, Path, bool, int]], count: int) -> list[list[LoadItem]]:
+    """Cut the files into ``count`` contiguous chunks of about equal size (neighbours usually form one task)."""
     total = sum(size for *_, size in items) or 1
-    shares: list[list[LoadItem]] = [[] for _ in range(count)]
+    chunks: list[list[LoadItem]] = [[] for _ in range(count)]
     done = 0
     for key, path, explicit, size in items:
         index = min(count - 1, int(count * (done + size / 2) / total))
-        shares[index].append(LoadItem(key, path, explicit))
+        chunks[index].append(LoadItem(key, path, explicit))
         done += size
-    return shares
+    return [chunk for chunk in chunks if chunk]
+
+
+class _ChunkQueue:
+    """Chunk indexes in a pipe, filled before the workers are forked: each process takes the next one with one
+    4-byte read (atomic on a pipe), and an empty pipe whose writer is closed means the stage is done."""
+
+    def __init__(self, count: int):
+        self.reader, writer = os.pipe()
+        try:
+            for index in range(count):
+                os.write(writer, _CHUNK_INDEX.pack(index))
+        finally:
+            os.close(writer)
+
+    def take(self) -> int | None:
+        data = os.read(self.reader, _CHUNK_INDEX.size)
+        return _CHUNK_INDEX.unpack(data)[0] if len(data) == _CHUNK_INDEX.size else None
+
+    def close(self) -> None:
+        if self.reader >= 0:
+            os.close(self.reader)
+            self.reader = -1
 
 
 # ------------------------------------------------------------------------------------------------ workers
@@ -208,11 +238,23 @@ class _Worker:
 # --------------------------------------------------------------------------------------------- one share
 
 
-def _read_share(run: "_Run", share: list[LoadItem]) -> dict[Path, FileOutline | None]:
-    outlines: dict[Path, FileOutline | None] = {}
+def _read_chunks(run: "_Run", chunks: list[list[LoadItem]], take: Callable[[], int | None]) -> dict:
+    """Read and parse chunks as long as ``take`` gives one: ``{"outlines": {key: (outline or None, seconds)},
+    "chunks": [indexes]}``."""
+    outlines: dict[Path, tuple[FileOutline | None, float]] = {}
+    taken = []
+    while (index := take()) is not None:
+        taken.append(index)
+        outlines.update(_read_share(run, chunks[index]))
+    return {"outlines": outlines, "chunks": taken}
+
+
+def _read_share(run: "_Run", share: list[LoadItem]) -> dict[Path, tuple[FileOutline | None, float]]:
+    outlines: dict[Path, tuple[FileOutline | None, float]] = {}
     for item in share:
+        start = time.perf_counter()
         pf = run._load(item.path, explicit=item.explicit)
-        outlines[item.key] = FileOutline.of(pf) if pf is not None else None
+        outlines[item.key] = (FileOutline.of(pf) if pf is not None else None, time.perf_counter() - start)
     return outlines
 
 
@@ -246,38 +288,36 @@ def _owned_filter(run: "_Run", owned: set[str]) -> list["Diagnostic"]:
     return run._filter()
 
 
-def _child_body(run: "_Run") -> Callable[[IO[bytes], IO[bytes]], None]:
+def _child_body(run: "_Run", chunks: list[list[LoadItem]], queue: _ChunkQueue
+                ) -> Callable[[IO[bytes], IO[bytes]], None]:
+    """What a worker does: read chunks from the queue and answer; then check what it is sent and answer."""
+    def send(outbox: IO[bytes], answer: Any) -> None:
+        pickle.dump(answer, outbox, protocol=pickle.HIGHEST_PROTOCOL)
+        outbox.flush()
+
     def body(inbox: IO[bytes], outbox: IO[bytes]) -> None:
         from rapidlint.engine import Report
 
         run.raw = []
         run.report = Report()
         errors_before = len(run.host.errors)
-        read: dict[Path, FileOutline | None] = {}
-        while True:
-            message = pickle.load(inbox)
-            if message[0] == "read":
-                read = _read_share(run, message[1])
-                answer: Any = read
-            elif message[0] == "check":
-                units, extra = message[1], message[2]
-                _check_units(run, units, extra)
-                owned = {display for unit in units for display in unit.files}
-                diagnostics = _owned_filter(run, owned)
-                read_paths = {o.path for o in read.values() if o is not None}
-                answer = {
-                    "diagnostics": diagnostics,
-                    "sources": {d: s for d, s in run.report.sources.items() if d in read_paths},
-                    "skipped": run.report.skipped,
-                    "tracebacks": run.report.tracebacks,
-                    "errors": run.host.errors[errors_before:],
-                }
-            else:
-                return
-            pickle.dump(answer, outbox, protocol=pickle.HIGHEST_PROTOCOL)
-            outbox.flush()
-            if message[0] == "check":
-                return
+        read = _read_chunks(run, chunks, queue.take)
+        queue.close()
+        send(outbox, read)
+        message = pickle.load(inbox)
+        if message[0] != "check":
+            return
+        units, extra = message[1], message[2]
+        _check_units(run, units, extra)
+        diagnostics = _owned_filter(run, {display for unit in units for display in unit.files})
+        read_paths = {outline.path for outline, _ in read["outlines"].values() if outline is not None}
+        send(outbox, {
+            "diagnostics": diagnostics,
+            "sources": {d: source for d, source in run.report.sources.items() if d in read_paths},
+            "skipped": run.report.skipped,
+            "tracebacks": run.report.tracebacks,
+            "errors": run.host.errors[errors_before:],
+        })
     return body
 
 
@@ -292,12 +332,12 @@ class ParallelRun:
         self.found = found
         self.count = count
         self.items = _load_items(found)
-        self.sizes = {key: size for key, _, _, size in self.items}
-        self.shares = _shares(self.items, count)
+        self.chunks = _chunks(self.items, count * CHUNKS_PER_WORKER)
         self.workers: list[_Worker | None] = [None] * count
-        self.holder: dict[Path, int] = {}  # file → the worker holding its syntax tree
         self.outlines: dict[Path, FileOutline | None] = {}
-        self.taken_over: set[int] = set()  # workers whose share this process read itself
+        self.parse_time: dict[Path, float] = {}  # measured in the read stage
+        self.holder: dict[Path, int] = {}  # file → the worker holding its syntax tree
+        self.chunks_of: dict[int, list[int]] = {}  # worker → the chunks it read
 
     def execute(self) -> tuple[list["Diagnostic"], list["TaskSummary"]]:
         try:
@@ -309,29 +349,15 @@ class ParallelRun:
 
     def _execute(self) -> tuple[list["Diagnostic"], list["TaskSummary"]]:
         run = self.run
-        body = _child_body(run)
-        started: list[_Worker] = []
-        for index in range(1, self.count):
-            worker = _Worker(body, started)
-            started.append(worker)
-            self.workers[index] = worker
-            worker.send(("read", self.shares[index]))
-        self._take(0, _read_share(run, self.shares[0]))
-        for index in range(1, self.count):
-            answer = self.workers[index].receive()
-            if answer is None:
-                self._take_over(index)
-            else:
-                self._take(index, answer)
-
+        self._read_stage()
         shaped = self._shape_tasks()
         self._skipped_inputs(shaped)
-        units = self._units(shaped)
-        assigned = self._assign(units)
+        assigned = self._assign(self._units(shaped))
         extra = self._route_meta(assigned)
         for index in range(1, self.count):
             worker = self.workers[index]
             if worker is not None and worker.alive:
+                # also with no tasks: its answer carries the findings, sources and skips of what it read
                 worker.send(("check", assigned[index], extra[index]))
         mine = list(assigned[0])
         _check_units(run, mine, [])
@@ -339,27 +365,49 @@ class ParallelRun:
         for index in range(1, self.count):
             worker = self.workers[index]
             answer = worker.receive() if worker is not None else None
-            if answer is None:  # it failed: check its share here (after reading it, for its findings and skips)
-                if index not in self.taken_over:
-                    self._take_over(index)
+            if answer is not None:
+                answers[index] = answer
+            elif index in self.chunks_of:  # it failed: read its chunks again here (for their findings and skips), check
+                self._read_here(self.chunks_of.get(index, []))
                 _check_units(run, assigned[index], extra[index])
                 mine.extend(assigned[index])
-            else:
-                answers[index] = answer
         diagnostics = _owned_filter(run, {display for unit in mine for display in unit.files})
         return self._merge(diagnostics, answers), self._summaries(shaped)
 
     # ---------------------------------------------------------------------------------------------- stage 1
 
-    def _take(self, index: int, outlines: dict[Path, FileOutline | None]) -> None:
-        for key, outline in outlines.items():
+    def _read_stage(self) -> None:
+        queue = _ChunkQueue(len(self.chunks))
+        try:
+            body = _child_body(self.run, self.chunks, queue)
+            started: list[_Worker] = []
+            for index in range(1, self.count):
+                worker = _Worker(body, started)
+                started.append(worker)
+                self.workers[index] = worker
+            self._take(0, _read_chunks(self.run, self.chunks, queue.take))
+        finally:
+            queue.close()
+        for index in range(1, self.count):
+            answer = self.workers[index].receive()
+            if answer is not None:
+                self._take(index, answer)
+        # the chunks of workers that failed were taken but never answered for: read them here
+        done = {chunk for chunks in self.chunks_of.values() for chunk in chunks}
+        self._read_here([i for i in range(len(self.chunks)) if i not in done])
+
+    def _take(self, index: int, read: dict) -> None:
+        for key, (outline, seconds) in read["outlines"].items():
             self.outlines[key] = outline
+            self.parse_time[key] = seconds
             if outline is not None:
                 self.holder[key] = index
+        self.chunks_of.setdefault(index, []).extend(read["chunks"])
 
-    def _take_over(self, index: int) -> None:
-        self.taken_over.add(index)
-        self._take(0, _read_share(self.run, self.shares[index]))
+    def _read_here(self, chunks: list[int]) -> None:
+        if chunks:
+            pending = iter(chunks)
+            self._take(0, _read_chunks(self.run, self.chunks, lambda: next(pending, None)))
 
     def _shape_tasks(self) -> list[tuple[TaskShape, "Config", str, "TaskPlan", dict[str, LoadItem]]]:
         """The run's tasks, formed as the sequential run forms them, with how to read each file."""
@@ -422,19 +470,20 @@ class ParallelRun:
             for display in shape.paths:
                 if display not in unit.files:
                     unit.files[display] = files[display]
-                    unit.size += self.sizes.get(files[display].key, 0)
+                    unit.parse_time += self.parse_time.get(files[display].key, 0.0)
         return list(units.values())
 
     def _assign(self, units: list[Unit]) -> list[list[Unit]]:
-        """Largest first, each to the process that would finish it soonest, counting the files it must parse."""
+        """Largest first, each to the process that would finish it soonest, counting the files it must parse
+        again (costs in seconds, from the parse times measured in the read stage)."""
         alive = [0] + [i for i in range(1, self.count) if self.workers[i] is not None and self.workers[i].alive]
         load = {i: 0.0 for i in alive}
         assigned: list[list[Unit]] = [[] for _ in range(self.count)]
-        for unit in sorted(units, key=lambda u: -u.size):
+        for unit in sorted(units, key=lambda u: -u.parse_time):
             def cost(i: int) -> tuple[float, int]:
-                missing = sum(self.sizes.get(item.key, 0) for item in unit.files.values()
-                              if self.holder.get(item.key) != i)
-                return load[i] + unit.size + REPARSE_WEIGHT * missing, i
+                again = sum(self.parse_time.get(item.key, 0.0) for item in unit.files.values()
+                            if self.holder.get(item.key) != i)
+                return load[i] + CHECK_PER_PARSE * unit.parse_time + again, i
             best = min(alive, key=cost)
             load[best] = cost(best)[0]
             assigned[best].append(unit)
