@@ -5,7 +5,7 @@ catalog for one RobotWare version and one set of extensions is built once and
 then shared, so callers may call :func:`load_catalog` freely.
 
 The validated base entries are also kept in the per-user cache
-(:mod:`rapidlint.catalog.cache`), keyed by the bytes of the data files and of
+(:mod:`rapidlint.cache`), keyed by the bytes of the data files and of
 the code validating them: a later process unpickles them instead of validating
 the files again, and validates whenever the files (or the models) change.
 """
@@ -19,7 +19,8 @@ from typing import Any, Iterable, Mapping, NamedTuple, TypeVar
 
 from pydantic import BaseModel, ValidationError
 
-from . import cache
+from rapidlint import cache
+
 from . import models as _models
 from .catalog import Catalog, Entry
 from .errors import CatalogError

@@ -54,7 +54,7 @@ Versions = Annotated[tuple[RobotWare, ...], AfterValidator(_versions_ok)]
 
 class _Frozen(BaseModel):
     # defer_build: the validators are built when first used; a run that unpickles the cached base entries
-    # (rapidlint.catalog.cache) validates nothing and so never pays for building them.
+    # (rapidlint.cache) validates nothing and so never pays for building them.
     model_config = ConfigDict(frozen=True, extra="forbid", defer_build=True)
 
 

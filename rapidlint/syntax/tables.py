@@ -45,7 +45,7 @@ class GrammarTables:
 
 def grammar_tables() -> GrammarTables:
     """The tables from the cache, or built by lark (and stored) when the grammar or lark changed."""
-    from rapidlint.catalog import cache
+    from rapidlint import cache
 
     text = GRAMMAR_PATH.read_bytes()
     key = cache.cache_key([text, str(FORMAT).encode(), _lark_version().encode()])

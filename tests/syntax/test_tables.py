@@ -61,7 +61,7 @@ def test_a_changed_grammar_is_a_miss(cache_home, monkeypatch, tmp_path):
     monkeypatch.setattr(tables, "build_tables", lambda text: calls.append(1) or real(text))
     tables.grammar_tables()
     assert calls == [1]
-    assert len(cached_files(cache_home)) == 1  # the old key's file was replaced
+    assert len(cached_files(cache_home)) == 2  # the old key's file is kept for another installation
 
 
 def test_no_cache_and_an_unwritable_cache_still_parse(tmp_path, monkeypatch):

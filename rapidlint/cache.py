@@ -1,8 +1,9 @@
 """A per-user cache of what is costly to derive from files, so that a run does not redo what an earlier one did.
 
-The catalog keeps its validated base entries here (~1 250 entries, ~5 800 pydantic objects): unpickling them is
-faster than reading and validating the JSON files, and their models then need no validator at all
-(``defer_build``). Anything else derived from files can use :func:`load` / :func:`store` the same way.
+Two users: the catalog keeps its validated base entries here (~1 250 entries, ~5 800 pydantic objects):
+unpickling them is faster than reading and validating the JSON files, and their models then need no validator at
+all (``defer_build``); the parser keeps its LALR tables (:mod:`rapidlint.syntax.tables`), so a run does not import
+lark. Anything else derived from files can use :func:`load` / :func:`store` the same way.
 
 An entry is stored under a *key*: a digest of everything that decides what validation gives (the caller passes
 the bytes of its data files and of the code that validates them; rapidlint's, pydantic's and Python's versions
@@ -26,6 +27,9 @@ from typing import Any, Callable, Iterable
 
 NO_CACHE_ENV = "RAPIDLINT_NO_CACHE"
 SUFFIX = ".pickle"
+# Files kept per name: two installations used in turn (a project's venv and its pre-commit environment, two
+# checkouts) have different keys and would otherwise evict each other's file at every switch.
+KEEP = 4
 
 
 def cache_dir() -> Path | None:
@@ -82,7 +86,8 @@ def load(name: str, key: str, accept: Callable[[Any], bool]) -> Any | None:
 
 
 def store(name: str, key: str, value: Any) -> None:
-    """Store ``value`` as ``name`` under ``key``, replacing older keys' files of ``name``; never raises."""
+    """Store ``value`` as ``name`` under ``key`` (keeping the most recent older keys' files, see :data:`KEEP`);
+    never raises."""
     path = _path(name, key)
     if path is None:
         return
@@ -97,11 +102,23 @@ def store(name: str, key: str, value: Any) -> None:
         except OSError:
             pass
         return
+    _prune(path, name, len(key))
+
+
+def _prune(path: Path, name: str, key_length: int) -> None:
+    """Remove all but the :data:`KEEP` most recently written files of ``name`` (``path`` was just written)."""
+    others = []
     for old in path.parent.glob(f"{name}-*{SUFFIX}"):
         # only this name's files ("catalog-<64 hex digits>.pickle"), not those of a name it is a prefix of
         digits = old.name[len(name) + 1 : -len(SUFFIX)]
-        if old != path and len(digits) == len(key) and all(c in "0123456789abcdef" for c in digits):
+        if old != path and len(digits) == key_length and all(c in "0123456789abcdef" for c in digits):
             try:
-                old.unlink()
+                others.append((old.stat().st_mtime_ns, old))
             except OSError:
                 pass
+    others.sort(reverse=True)
+    for _, old in others[KEEP - 1:]:
+        try:
+            old.unlink()
+        except OSError:
+            pass

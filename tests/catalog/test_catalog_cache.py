@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from rapidlint.catalog import DATA_DIR, CatalogError, base_entries, cache, loader
+from rapidlint import cache
+from rapidlint.catalog import DATA_DIR, CatalogError, base_entries, loader
 
 
 @pytest.fixture
@@ -69,7 +70,7 @@ def test_changed_data_are_validated_again(cache_home, data_dir, monkeypatch):
     changed = loader.read_base_entries(data_dir)
     assert calls == [1]
     assert next(r for r in changed.instructions if r.name == "MoveL").notes == "changed by the test"
-    assert len(_cached_files(cache_home)) == 1  # the old key's file was replaced
+    assert len(_cached_files(cache_home)) == 2  # the old key's file is kept (another installation may use it)
 
 
 def test_invalid_data_raise_although_older_data_are_cached(cache_home, data_dir):
@@ -139,14 +140,21 @@ def test_keys_differ_when_any_part_differs():
     assert cache.cache_key([b"x"]) == cache.cache_key([b"x"]) != cache.cache_key([b"y"])
 
 
-def test_storing_a_new_key_removes_only_that_names_older_files(cache_home):
-    cache.store("tables", cache.cache_key([b"1"]), "old")
-    cache.store("tables-extra", cache.cache_key([b"1"]), "another name")
-    cache.store("tables", cache.cache_key([b"2"]), "new")
+def test_storing_keeps_the_newest_files_of_that_name_only(cache_home):
+    import os
+
+    cache.store("tables-extra", cache.cache_key([b"0"]), "another name")
+    for i in range(1, cache.KEEP + 3):
+        cache.store("tables", cache.cache_key([str(i).encode()]), f"value {i}")
+        path = cache_home / f"tables-{cache.cache_key([str(i).encode()])}{cache.SUFFIX}"
+        os.utime(path, ns=(i * 10**9, i * 10**9))  # distinct write times, oldest first
     names = sorted(p.name.rsplit("-", 1)[0] for p in cache_home.iterdir())
-    assert names == ["tables", "tables-extra"]
-    assert cache.load("tables", cache.cache_key([b"2"]), lambda v: True) == "new"
-    assert cache.load("tables", cache.cache_key([b"1"]), lambda v: True) is None
+    assert names == ["tables"] * cache.KEEP + ["tables-extra"]
+    newest = range(3, cache.KEEP + 3)
+    for i in range(1, cache.KEEP + 3):
+        value = cache.load("tables", cache.cache_key([str(i).encode()]), lambda v: True)
+        assert value == (f"value {i}" if i in newest else None)
+    assert cache.load("tables-extra", cache.cache_key([b"0"]), lambda v: True) == "another name"
 
 
 def test_equal_parameters_are_shared_and_entries_equal_plain_validation(cache_home, data_dir):
