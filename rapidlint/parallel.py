@@ -474,21 +474,45 @@ class ParallelRun:
         return list(units.values())
 
     def _assign(self, units: list[Unit]) -> list[list[Unit]]:
-        """Largest first, each to the process that would finish it soonest, counting the files it must parse
-        again (costs in seconds, from the parse times measured in the read stage)."""
+        """Each group to the process holding most of it, then groups moved from the busiest process to the idlest
+        while that shortens the run (costs in seconds, from the parse times of the read stage; a moved group's
+        files are parsed again). Handing groups out largest first to whoever would finish soonest moved a fifth
+        of the corpus's groups away from their trees for a balance this reaches without."""
         alive = [0] + [i for i in range(1, self.count) if self.workers[i] is not None and self.workers[i].alive]
+
+        def cost(unit: Unit, i: int) -> float:
+            again = sum(self.parse_time.get(item.key, 0.0) for item in unit.files.values()
+                        if self.holder.get(item.key) != i)
+            return CHECK_PER_PARSE * unit.parse_time + again
+
+        owner: dict[int, int] = {}
         load = {i: 0.0 for i in alive}
+        for unit in units:
+            held = {i: 0.0 for i in alive}
+            for item in unit.files.values():
+                if self.holder.get(item.key) in held:
+                    held[self.holder[item.key]] += self.parse_time.get(item.key, 0.0)
+            best = max(alive, key=lambda i: (held[i], -i))
+            owner[unit.index] = best
+            load[best] += cost(unit, best)
+        for _ in range(len(units)):
+            busy = max(alive, key=lambda i: load[i])
+            idle = min(alive, key=lambda i: load[i])
+            if busy == idle:
+                break
+            moves = [(max(load[busy] - cost(u, busy), load[idle] + cost(u, idle)), u.index, u)
+                     for u in units if owner[u.index] == busy]
+            if not moves:
+                break
+            span, _, unit = min(moves, key=lambda m: (m[0], m[1]))
+            if span >= load[busy] - 1e-9:
+                break
+            load[busy] -= cost(unit, busy)
+            load[idle] += cost(unit, idle)
+            owner[unit.index] = idle
         assigned: list[list[Unit]] = [[] for _ in range(self.count)]
-        for unit in sorted(units, key=lambda u: -u.parse_time):
-            def cost(i: int) -> tuple[float, int]:
-                again = sum(self.parse_time.get(item.key, 0.0) for item in unit.files.values()
-                            if self.holder.get(item.key) != i)
-                return load[i] + CHECK_PER_PARSE * unit.parse_time + again, i
-            best = min(alive, key=cost)
-            load[best] = cost(best)[0]
-            assigned[best].append(unit)
-        for share in assigned:  # check in discovery order within each process
-            share.sort(key=lambda u: u.index)
+        for unit in units:  # in discovery order within each process
+            assigned[owner[unit.index]].append(unit)
         return assigned
 
     def _route_meta(self, assigned: list[list[Unit]]) -> list[list["Diagnostic"]]:
