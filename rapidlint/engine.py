@@ -336,9 +336,11 @@ class _Run:
             diagnostics = self._check_tasks()
         else:
             found = self._find()
-            from rapidlint import parallel
+            workers = 1
+            if self.linter.jobs != 1 and sum(len(plan.paths) for plan in found.plans) > 1:
+                from rapidlint import parallel  # only for runs that may be shared out
 
-            workers = parallel.worker_count(self, found)
+                workers = parallel.worker_count(self, found)
             if workers > 1:
                 diagnostics, summaries = parallel.ParallelRun(self, found, workers).execute()
             else:
