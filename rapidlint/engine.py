@@ -29,6 +29,7 @@ import gc
 from collections import Counter
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
@@ -546,8 +547,8 @@ class _Run:
         cached = self._contexts.get(id(task))
         if cached is not None:
             return cached
-        robotware = task.robotware
-        tctx = TaskContext(task, config, self._inputs_for(config), lambda: self.linter.catalog_for(robotware))
+        # a partial of the linter's method, not a closure over this run: the contexts are kept in the report
+        tctx = TaskContext(task, config, self._inputs_for(config), partial(self.linter.catalog_for, task.robotware))
         self._contexts[id(task)] = tctx
         return tctx
 

@@ -16,6 +16,7 @@ the other trigger kinds, external axes, corner zones (the robot passes exactly t
 from __future__ import annotations
 
 import math
+import weakref
 from typing import TYPE_CHECKING, Any, Callable
 
 from rapidlint.execution import motion as mm
@@ -39,7 +40,9 @@ class RobotMotion:
     """The robot's state (axes, active tool and work object, ConfJ/ConfL, SingArea, VelSet) and its moves."""
 
     def __init__(self, ip: "Interpreter", model: Any, cell: Any):
-        self.ip = ip
+        # the interpreter owns this object: a weak reference back keeps the two out of a reference cycle, so a
+        # finished simulation is freed by reference counting
+        self.ip = weakref.proxy(ip)
         self.model = model
         self.cell = cell
         b = cell.robot.base

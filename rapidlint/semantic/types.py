@@ -26,6 +26,8 @@ instead of overflowing Python's stack.
 
 from __future__ import annotations
 
+import weakref
+
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Iterator
 
@@ -580,7 +582,11 @@ class _Checker:
     """Walks one file at a time and fills the :class:`TaskTypes` it belongs to."""
 
     def __init__(self, out: TaskTypes) -> None:
-        self.out = out
+        # TaskTypes owns its checker: a weak reference back (and the hot dicts held directly) keeps the two from
+        # forming a cycle, so a dropped report is freed by reference counting, without the cyclic collector.
+        self.out = weakref.proxy(out)
+        self._types_out = out._types
+        self._refs_out = out._refs
         self.symbols = out.symbols
         self.catalog = out.catalog
         self.env = out.env
@@ -592,15 +598,6 @@ class _Checker:
         self._lookups: dict[int, dict[str, tuple[Symbol | None, RType]]] = {}
         self._routines: dict[int, dict[str, Symbol | None]] = {}
         self._component_item = False  # the next aggregate typed is a record component (see AggregateSite)
-        self._dispatch = {
-            ast.Paren: lambda e, x, d: self.expr(e.inner, x, d + 1),
-            ast.Component: self._component,
-            ast.Index: self._index,
-            ast.Call: lambda e, x, d: self.call(e, d),
-            ast.Aggregate: self.aggregate,
-            ast.Unary: lambda e, x, d: self.unary(e, self.expr(e.operand, None, d + 1)),
-            ast.Binary: lambda e, x, d: self.binary(e, d),
-        }
 
     # -------------------------------------------------------------------------------------------- reporting
 
@@ -864,13 +861,13 @@ class _Checker:
         if cls is ast.NameRef:  # the most common node: resolved through the scope's cache
             sym, t = self._resolve(e)
             if sym is not None:
-                self.out._refs[id(e)] = sym
+                self._refs_out[id(e)] = sym
         else:
             t = _LITERALS.get(cls)
             if t is None:
-                handler = self._dispatch.get(cls)
-                t = handler(e, expected, depth) if handler is not None else UNKNOWN  # placeholders
-        self.out._types[id(e)] = t
+                handler = _EXPRESSION_HANDLERS.get(cls)
+                t = handler(self, e, expected, depth) if handler is not None else UNKNOWN  # placeholders
+        self._types_out[id(e)] = t
         return t
 
     def _resolve(self, ref: ast.NameRef) -> tuple[Symbol | None, RType]:
@@ -1295,7 +1292,7 @@ class _Checker:
             return
         sym = self._lookup(value)
         if sym is not None:
-            self.out._refs[id(value)] = sym
+            self._refs_out[id(value)] = sym
         if sym is None:
             return
         if sym.kind == "param" and sym.optional:
@@ -1349,6 +1346,18 @@ class _Checker:
                 continue
             stack.extend(reversed(_operand_nodes(n)))
         return None
+
+
+# Expression node type → how _Checker.expr types it (functions of the checker, not bound methods held by it).
+_EXPRESSION_HANDLERS = {
+    ast.Paren: lambda c, e, x, d: c.expr(e.inner, x, d + 1),
+    ast.Component: _Checker._component,
+    ast.Index: _Checker._index,
+    ast.Call: lambda c, e, x, d: c.call(e, d),
+    ast.Aggregate: _Checker.aggregate,
+    ast.Unary: lambda c, e, x, d: c.unary(e, c.expr(e.operand, None, d + 1)),
+    ast.Binary: lambda c, e, x, d: c.binary(e, d),
+}
 
 
 _LITERALS = {ast.NumLit: NUM, ast.StrLit: STRING, ast.BoolLit: BOOL}

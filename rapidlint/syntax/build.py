@@ -148,47 +148,7 @@ class AstBuilder:
         if len(c) == 1:
             item = c[0]
             return self._leaf(item) if isinstance(item, Tok) else item
-        pos = 0
-        n = len(c)
-        lines = self.lines
-
-        # Prefix operators are applied in a loop, not by recursion, so `- - - … x` or a long run of NOT cannot
-        # exhaust the stack; recursion depth is bounded by the number of precedence levels.
-        def operand():
-            nonlocal pos
-            prefixes = []
-            while isinstance(c[pos], Tok) and (c[pos].type == "NOT" or c[pos].type == "ADD_OP"):
-                prefixes.append(c[pos])
-                pos += 1
-            item = c[pos]
-            pos += 1
-            node = self._leaf(item) if isinstance(item, Tok) else item
-            while pos < n and isinstance(c[pos], _Suffix):
-                node = self._apply_suffix(node, c[pos])
-                pos += 1
-            for prefix in reversed(prefixes):
-                if prefix.type == "NOT":
-                    # NOT takes in everything that binds tighter than AND: `NOT a = b` is NOT (a = b).
-                    node = binops(node, _NOT_POWER)
-                    node = ast.Unary("NOT", node, Span(prefix.start_pos, node.span.end, lines))
-                else:
-                    node = ast.Unary(prefix.value, node, Span(prefix.start_pos, node.span.end, lines))
-            return node
-
-        def binops(left, min_power: int):
-            nonlocal pos
-            while pos < n:
-                op_tok = c[pos]
-                power = _BINARY_POWER[op_tok.type]
-                if power < min_power:
-                    break
-                pos += 1
-                right = binops(operand(), power + 1)
-                op = op_tok.value if op_tok.type in ("REL_OP", "ADD_OP", "STAR", "SLASH") else op_tok.type
-                left = ast.Binary(op, left, right, Span(left.span.start, right.span.end, lines))
-            return left
-
-        return binops(operand(), 0)
+        return _Precedence(self, c).parse()
 
     def call(self, c):
         args = c[2] if len(c) == 4 else []
@@ -526,3 +486,57 @@ class _IndexSuffix(_Suffix):
 
 class _ComponentSuffix(_Suffix):
     __slots__ = ("name",)
+
+
+class _Precedence:
+    """Precedence climbing over one expression's flat children (a class, not nested closures: closures calling
+    each other form reference cycles, which the run's disabled collector would keep alive with the children)."""
+
+    __slots__ = ("builder", "c", "pos", "n", "lines")
+
+    def __init__(self, builder: AstBuilder, children: list) -> None:
+        self.builder = builder
+        self.c = children
+        self.pos = 0
+        self.n = len(children)
+        self.lines = builder.lines
+
+    def parse(self):
+        return self.binops(self.operand(), 0)
+
+    def operand(self):
+        # Prefix operators are applied in a loop, not by recursion, so `- - - … x` or a long run of NOT cannot
+        # exhaust the stack; recursion depth is bounded by the number of precedence levels.
+        c = self.c
+        lines = self.lines
+        prefixes = []
+        while isinstance(c[self.pos], Tok) and (c[self.pos].type == "NOT" or c[self.pos].type == "ADD_OP"):
+            prefixes.append(c[self.pos])
+            self.pos += 1
+        item = c[self.pos]
+        self.pos += 1
+        node = self.builder._leaf(item) if isinstance(item, Tok) else item
+        while self.pos < self.n and isinstance(c[self.pos], _Suffix):
+            node = self.builder._apply_suffix(node, c[self.pos])
+            self.pos += 1
+        for prefix in reversed(prefixes):
+            if prefix.type == "NOT":
+                # NOT takes in everything that binds tighter than AND: `NOT a = b` is NOT (a = b).
+                node = self.binops(node, _NOT_POWER)
+                node = ast.Unary("NOT", node, Span(prefix.start_pos, node.span.end, lines))
+            else:
+                node = ast.Unary(prefix.value, node, Span(prefix.start_pos, node.span.end, lines))
+        return node
+
+    def binops(self, left, min_power: int):
+        c = self.c
+        while self.pos < self.n:
+            op_tok = c[self.pos]
+            power = _BINARY_POWER[op_tok.type]
+            if power < min_power:
+                break
+            self.pos += 1
+            right = self.binops(self.operand(), power + 1)
+            op = op_tok.value if op_tok.type in ("REL_OP", "ADD_OP", "STAR", "SLASH") else op_tok.type
+            left = ast.Binary(op, left, right, Span(left.span.start, right.span.end, self.lines))
+        return left
