@@ -141,7 +141,11 @@ def run_proc(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -
 
 
 def time_proc(cmd: list[str], repeats: int, cwd: Path | None = None, env: dict | None = None,
-              check: Callable[[ProcResult], str | None] | None = None) -> Timing:
+              check: Callable[[ProcResult], str | None] | None = None, *, warm: bool = True) -> Timing:
+    """Median of ``repeats`` runs of a command, after one untimed run (which fills rapidlint's cache) unless
+    ``warm`` is False."""
+    if warm:
+        run_proc(cmd, cwd, env)
     results = [run_proc(cmd, cwd, env) for _ in range(repeats)]
     if check is not None:
         problem = check(results[0])
@@ -155,8 +159,15 @@ def rapidlint_cmd(*args: str) -> list[str]:
     return python_cmd(sys.executable, "rapidlint", *args)
 
 
-def _env() -> dict:
-    return {**os.environ, "NO_COLOR": "1", "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+CACHE = OUT / "cache"  # rapidlint's per-user cache, owned by the benchmark (see main)
+
+
+def _env(*, cache: bool = True) -> dict:
+    env = {**os.environ, "NO_COLOR": "1", "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", ""),
+           "XDG_CACHE_HOME": str(CACHE)}
+    if not cache:
+        env["RAPIDLINT_NO_CACHE"] = "1"
+    return env
 
 
 # ------------------------------------------------------------------------------------------------- the table
@@ -232,8 +243,9 @@ def module_rows(args, rows: list[Row], results: dict) -> None:
             return None if "No RAPID format errors" in r.stdout else f"rapidchecker reported: {r.stdout[-300:]}"
 
         peer = time_proc(python_cmd(str(PEER_PYTHON), "rapidchecker", module.name), args.peer_repeats, cwd=OUT,
-                         check=peer_ok)
-        peer_tiny = time_proc(python_cmd(str(PEER_PYTHON), "rapidchecker", tiny.name), args.peer_repeats, cwd=OUT)
+                         check=peer_ok, warm=False)
+        peer_tiny = time_proc(python_cmd(str(PEER_PYTHON), "rapidchecker", tiny.name), args.peer_repeats, cwd=OUT,
+                              warm=False)
         results["rapidchecker"] = peer.__dict__
     section = f"generated module, {lines} lines (100 robtargets, 55 routines)"
     if peer is not None:
@@ -417,7 +429,10 @@ def startup_rows(args, rows: list[Row], results: dict) -> None:
     no_exec = time_proc(rapidlint_cmd("check", tiny.name, "-q"), repeats, cwd=OUT, env=_env())
     rows.append(Row(section, "rapidlint check, 6-line file, no cell (no execution tier)", fmt_s(no_exec.wall),
                     fmt_s(no_exec.cpu), fmt_mem(no_exec), "< 0.25 s"))
-    results["startup"] = {"version": version.__dict__, "check": no_exec.__dict__}
+    cold = time_proc(rapidlint_cmd("check", tiny.name, "-q"), repeats, cwd=OUT, env=_env(cache=False), warm=False)
+    rows.append(Row(section, "  the same without rapidlint's cache (first run after an install)", fmt_s(cold.wall),
+                    fmt_s(cold.cpu), fmt_mem(cold), note="parse tables built by lark, catalog validated"))
+    results["startup"] = {"version": version.__dict__, "check": no_exec.__dict__, "check_no_cache": cold.__dict__}
     if _execution_available() is None:
         with_exec = time_proc(rapidlint_cmd("check", tiny.name, "-q", "--cell", str(SEED_CELL)), repeats, cwd=OUT,
                               env=_env())
@@ -500,7 +515,7 @@ def ensure_bytecode() -> None:
     """Compile the package's modules, as installing rapidlint does (pip compiles on install): otherwise a checkout
     run with PYTHONDONTWRITEBYTECODE=1 compiles every module again at every start (~0.15 s of each command)."""
     subprocess.run([sys.executable, "-m", "compileall", "-q", str(REPO / "rapidlint")], capture_output=True,
-                   check=False)
+                   check=True)
 
 
 def main() -> int:
@@ -516,6 +531,10 @@ def main() -> int:
         args.repeats = min(args.repeats, 3)
         args.peer_repeats = 1
     os.environ.setdefault("RAPIDLINT_NO_PLUGINS", "1")
+    # rapidlint's cache (parse tables, validated catalog) in a directory of the benchmark's own, for this process
+    # and the commands it runs, so that the user's cache is neither used nor changed
+    os.environ["XDG_CACHE_HOME"] = str(CACHE)
+    os.environ.pop("RAPIDLINT_NO_CACHE", None)
     ensure_bytecode()
     from rapidlint import __version__
 
