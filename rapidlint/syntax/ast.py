@@ -10,6 +10,7 @@ Names keep the user's spelling in ``text``; RAPID is case-insensitive, so lookup
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from operator import attrgetter
 from typing import Iterator, Union
 
 from rapidlint.source import LineIndex
@@ -487,6 +488,9 @@ class Module(Node):
         return {a.key for a in self.attributes}
 
 
+_START = attrgetter("span.start")  # a sort key in C: ~20 000 names per 2 000 lines
+
+
 @dataclass(eq=False)
 class Program:
     """All modules of one file (a ``.prg`` may hold several)."""
@@ -502,7 +506,7 @@ class Program:
         """Every node of the given types in source order; the tree is walked once per program, then indexed."""
         if self.leaves is not None and all(t in self.leaves for t in types):
             found = [n for t in types for n in self.leaves[t]]
-            found.sort(key=lambda n: n.span.start)  # already almost sorted: linear
+            found.sort(key=_START)  # already almost sorted: linear
             return found
         if self._by_type is None:
             by_type: dict[type, list[Node]] = {}
@@ -513,5 +517,5 @@ class Program:
         if len(types) == 1:
             return self._by_type.get(types[0], [])
         found = [n for t in types for n in self._by_type.get(t, [])]
-        found.sort(key=lambda n: n.span.start)
+        found.sort(key=_START)
         return found

@@ -1,3 +1,4 @@
+import bisect
 import re
 
 from rapidlint.diagnostics import Severity, Tier
@@ -45,25 +46,30 @@ class TemplateToken(Rule):
 
     def check(self, ctx):
         text = ctx.file.text
+        # Most files have none of the markers: substring tests (in C) decide that before any scan.
+        templates = ("{{" in text or "${" in text or "<%" in text)
+        ellipses = ("..." in text or "\u2026" in text)
+        todos = "TODO" in text or "FIXME" in text or "TBD" in text
+        if not (templates or ellipses or todos):
+            return
         index = ctx.file.source.lines
         comments = list(iter_comments(text))
         comment_starts = [c[0] for c in comments]
 
         def in_comment(offset: int) -> bool:
-            import bisect
             i = bisect.bisect_right(comment_starts, offset) - 1
             return i >= 0 and comments[i][0] <= offset < comments[i][1]
 
-        for m in _TEMPLATE.finditer(text):
+        for m in _TEMPLATE.finditer(text) if templates else ():
             if not in_comment(m.start()):
                 yield Violation(f"template token `{m.group()}` left in the code", Span(m.start(), m.end(), index),
                                 hint="replace it with the real value")
-        for m in _ELLIPSIS_LINE.finditer(text):
+        for m in _ELLIPSIS_LINE.finditer(text) if ellipses else ():
             start = m.start(1)
             if not in_comment(start):
                 yield Violation("`...` stands for code that was left out", Span(start, m.end(1), index),
                                 hint="write the missing statements")
-        for start, end, comment in comments:
+        for start, end, comment in comments if todos else ():
             t = _TODO.search(comment)
             if t:
                 yield Violation(f"comment marks unfinished work: {comment[1:].strip()[:60]}",

@@ -38,6 +38,8 @@ class NonAsciiCode(Rule):
 
     def check(self, ctx):
         text = ctx.file.text
+        if text.isascii():  # nearly every file: one pass in C instead of the scan
+            return
         index = ctx.file.source.lines
         for m in _SCAN.finditer(text):
             if m.group("bad"):
