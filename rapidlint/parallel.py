@@ -45,13 +45,15 @@ if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.engine import TaskSummary, _Run
     from rapidlint.task import Discovered, TaskPlan
 
-# Below this much source text a second process does not pay for itself: forking, sending the findings and sources
-# back and the idle wait at the stage barrier cost ~20 ms, while 256 KB (~6 000 lines) take ~0.3 s to check.
+# Below this much source text a second process does not pay for itself: forking, forming the tasks between the
+# stages, sending findings and sources back and the wait at the stage barrier cost some tens of milliseconds (on
+# the corpus: ~50 ms), while 256 KB (~6 000 lines) take ~0.3 s to check.
 MIN_BYTES = 256 * 1024
 # Checking a file's tasks costs about 1.2 times parsing it (measured on the corpus: parse 1.1 s, rules 1.3 s).
 CHECK_PER_PARSE = 1.2
 # Chunks of the read stage per worker: more balance better, fewer split fewer tasks across workers.
 CHUNKS_PER_WORKER = 6
+MAX_CHUNKS = 4096  # the queue is filled before anyone reads it: 16 KB, well inside a pipe's 64 KB buffer
 _CHUNK_INDEX = struct.Struct("<I")  # one queue entry; 4 bytes, far below the pipe's atomic-write size
 # Hooks whose implementations see the tasks of the whole run; a third-party plugin implementing one keeps the
 # run in one process.
@@ -332,7 +334,7 @@ class ParallelRun:
         self.found = found
         self.count = count
         self.items = _load_items(found)
-        self.chunks = _chunks(self.items, count * CHUNKS_PER_WORKER)
+        self.chunks = _chunks(self.items, min(count * CHUNKS_PER_WORKER, MAX_CHUNKS))
         self.workers: list[_Worker | None] = [None] * count
         self.outlines: dict[Path, FileOutline | None] = {}
         self.parse_time: dict[Path, float] = {}  # measured in the read stage
