@@ -116,18 +116,20 @@ def _single_child_only(children):
 
 
 class Tables:
-    """Action table with the reductions pre-resolved to (size, callback, goto-symbol) triples."""
+    """The action table as rows that point at rows: a shift or goto entry holds the next state's row itself and
+    a reduction its (size, callback, goto symbol), so the driver's stacks hold rows and no state number is ever
+    looked up while parsing."""
 
     def __init__(self, grammar: GrammarTables, builder) -> None:
-        self.start_states = dict(grammar.start_states)
-        self.end_states = dict(grammar.end_states)
         reductions = [(rule.size, _make_callback(rule, builder), sys.intern(rule.origin)) for rule in grammar.rules]
-        states: dict[int, dict[str, tuple]] = {}
+        rows: dict[int, dict[str, tuple]] = {state: {} for state in grammar.states}
         for state, actions in grammar.states.items():
-            # interned keys: the tokenizer's type names are interned too, so lookups compare by identity
-            states[state] = {sys.intern(symbol): (True, arg) if shift else (False, reductions[arg])
-                             for symbol, (shift, arg) in actions.items()}
-        self.states = states
+            row = rows[state]
+            for symbol, (shift, arg) in actions.items():
+                # interned keys: the tokenizer's type names are interned too, so lookups compare by identity
+                row[sys.intern(symbol)] = (True, rows[arg]) if shift else (False, reductions[arg])
+        self.start_rows = {name: rows[state] for name, state in grammar.start_states.items()}
+        self.end_rows = {name: rows[state] for name, state in grammar.end_states.items()}
 
 
 def _terminals(row) -> frozenset[str]:
@@ -136,21 +138,24 @@ def _terminals(row) -> frozenset[str]:
 
 
 class Driver:
-    """One parse in progress: feed tokens one at a time, snapshot, and finish with :meth:`finish`."""
+    """One parse in progress: feed tokens one at a time, snapshot, and finish with :meth:`finish`.
 
-    __slots__ = ("tables", "start", "state_stack", "value_stack")
+    ``row_stack`` holds the table rows of the states on the parser's stack, ``value_stack`` the tokens and nodes.
+    """
 
-    def __init__(self, tables: Tables, start: str, state_stack=None, value_stack=None) -> None:
+    __slots__ = ("tables", "start", "row_stack", "value_stack")
+
+    def __init__(self, tables: Tables, start: str, row_stack=None, value_stack=None) -> None:
         self.tables = tables
         self.start = start
-        self.state_stack = state_stack if state_stack is not None else [tables.start_states[start]]
+        self.row_stack = row_stack if row_stack is not None else [tables.start_rows[start]]
         self.value_stack = value_stack if value_stack is not None else []
 
     def copy(self) -> "Driver":
-        return Driver(self.tables, self.start, list(self.state_stack), list(self.value_stack))
+        return Driver(self.tables, self.start, list(self.row_stack), list(self.value_stack))
 
     def expected(self) -> frozenset[str]:
-        return _terminals(self.tables.states[self.state_stack[-1]])
+        return _terminals(self.row_stack[-1])
 
     def accepts(self, token_type: str) -> bool:
         """Would a token of this type be shifted (after any reductions)? Checked on a throw-away copy."""
@@ -162,54 +167,52 @@ class Driver:
         return True
 
     def feed(self, tok: Tok) -> None:
-        states = self.tables.states
-        state_stack = self.state_stack
+        row_stack = self.row_stack
         value_stack = self.value_stack
         ttype = tok.type
         while True:
-            act = states[state_stack[-1]].get(ttype)
+            act = row_stack[-1].get(ttype)
             if act is None:
-                raise ParseFailure(tok, _terminals(states[state_stack[-1]]))
+                raise ParseFailure(tok, _terminals(row_stack[-1]))
             shift, arg = act
             if shift:
-                state_stack.append(arg)
+                row_stack.append(arg)
                 value_stack.append(tok)
                 return
             size, callback, origin = arg
             if size:
                 children = value_stack[-size:]
-                del state_stack[-size:]
+                del row_stack[-size:]
                 del value_stack[-size:]
             else:
                 children = []
             value_stack.append(callback(children))
-            state_stack.append(states[state_stack[-1]][origin][1])
+            row_stack.append(row_stack[-1][origin][1])
 
     def finish(self, last: Tok | None = None):
         """Feed the end of input and return the result of the start rule."""
-        states = self.tables.states
-        end_state = self.tables.end_states[self.start]
-        state_stack = self.state_stack
+        end_row = self.tables.end_rows[self.start]
+        row_stack = self.row_stack
         value_stack = self.value_stack
         pos = last.end_pos if last is not None else 0
         end = Tok("$END", "", pos, pos)
         while True:
-            act = states[state_stack[-1]].get("$END")
+            act = row_stack[-1].get("$END")
             if act is None:
-                raise ParseFailure(end, _terminals(states[state_stack[-1]]))
+                raise ParseFailure(end, _terminals(row_stack[-1]))
             shift, arg = act
             if shift:  # pragma: no cover - lark's tables reduce into the end state, never shift $END
-                raise ParseFailure(end, frozenset(states[state_stack[-1]]))
+                raise ParseFailure(end, frozenset(row_stack[-1]))
             size, callback, origin = arg
             if size:
                 children = value_stack[-size:]
-                del state_stack[-size:]
+                del row_stack[-size:]
                 del value_stack[-size:]
             else:
                 children = []
             value_stack.append(callback(children))
-            state_stack.append(states[state_stack[-1]][origin][1])
-            if state_stack[-1] == end_state:
+            row_stack.append(row_stack[-1][origin][1])
+            if row_stack[-1] is end_row:
                 return value_stack[-1]
 
 
