@@ -911,7 +911,7 @@ class Interpreter:
         return e.value
 
     def _e_nameref(self, e: ast.NameRef, frame: Frame) -> Any:
-        key = e.name.text.lower()
+        key = e.name.key
         slot = frame.locals.get(key)
         if slot is not None:
             return slot.get()

@@ -181,7 +181,7 @@ class _Walker:
 
     def _add(self, name: ast.Name, role: str, node: Any, call: Any = None, arg: Any = None) -> None:
         table = self.table
-        key = name.text.lower()
+        key = name.key
         if role == TYPE:
             sym = table.lookup_type(key, file=self.file, module=self.module)
         elif role == LABEL:
@@ -292,7 +292,8 @@ class _Walker:
                     push((_EXPR, n.base if t is ast.Component else n.inner, call, arg))
                 elif t is ast.Aggregate:
                     for i in reversed(n.items):
-                        push((_EXPR, i, None, None))
+                        if type(i) is not ast.NumLit:  # most items of a robtarget: nothing to look up
+                            push((_EXPR, i, None, None))
                 elif t is ast.Unary:
                     push((_EXPR, n.operand, None, None))
             elif what == _TARGET:

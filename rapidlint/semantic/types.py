@@ -872,7 +872,7 @@ class _Checker:
 
     def _resolve(self, ref: ast.NameRef) -> tuple[Symbol | None, RType]:
         w = self.where
-        key = ref.name.text.lower()
+        key = ref.name.key
         names = w.names
         if names is None or key in w.fors:
             sym = self._lookup(ref)
@@ -1103,7 +1103,7 @@ class _Checker:
         """:func:`~rapidlint.semantic.arguments.bind`, cached by the shape of the argument list: real programs
         repeat the same few call shapes (``MoveL p, v, z, t \\WObj:=w``) thousands of times."""
         args = node.args
-        shape = "|".join(f"{a.kind}:{a.name.text.lower() if a.name is not None else ''}"
+        shape = "|".join(f"{a.kind}:{a.name.key if a.name is not None else ''}"
                          f"{'<>' if isinstance(a.value, ast.Placeholder) else ''}" for a in args)
         table = self._bindings.get(id(sig))
         if table is None:

@@ -102,10 +102,12 @@ def walk(node: Node) -> Iterator[Node]:
 class Name(Node):
     text: str
     span: Span
+    # the lower-case form names are compared by (RAPID is case-insensitive), computed once: looked up ~4 times
+    # per name by the semantic tier
+    key: str = field(init=False, repr=False, compare=False)
 
-    @property
-    def key(self) -> str:
-        return self.text.lower()
+    def __post_init__(self) -> None:
+        self.key = self.text.lower()
 
 
 # --------------------------------------------------------------------------------------------------- expressions
