@@ -54,6 +54,16 @@ class _Inline:
         return out
 
 
+class _Growing(list):
+    """Children of an inlined rule on the fast path, where nothing snapshots the parser: a repetition helper's
+    reduction appends to the list its left-recursive predecessor built instead of linking a chain to flatten."""
+
+    __slots__ = ()
+
+    def flatten(self) -> list:
+        return self
+
+
 def _spliced(children: list, splice: tuple[int, ...]) -> list:
     out: list = []
     j = 0
@@ -65,16 +75,33 @@ def _spliced(children: list, splice: tuple[int, ...]) -> list:
     return out
 
 
-def _make_callback(rule: RuleShape, builder):
+def _make_callback(rule: RuleShape, builder, growing: bool = False):
     """The reduction callback of one grammar rule, calling the builder method named after its alias or origin.
 
     This does what lark's tree builder does for the features the grammar uses — ``_rule`` and repetition helpers
     are spliced into their parent, ``?rule`` with one child passes the child through — without building lark
-    ``Tree`` objects for the inlined rules (about half of all reductions).
+    ``Tree`` objects for the inlined rules (about half of all reductions). ``growing``: inlined children are
+    :class:`_Growing` lists extended in place (only where no snapshot of the parser can see them).
     """
     origin = rule.origin
     splice = rule.inlined
     expand1 = rule.expand1
+
+    if origin.startswith("_") and growing:
+        if splice and splice[0] == 0:
+            rest = tuple(i - 1 for i in splice[1:])
+
+            def growing_callback(children, rest=rest):
+                grown = children[0]
+                grown.extend(_spliced(children[1:], rest) if rest else children[1:])
+                return grown
+        elif splice:
+            def growing_callback(children, splice=splice):
+                return _Growing(_spliced(children, splice))
+        else:
+            def growing_callback(children):
+                return _Growing(children)
+        return growing_callback
 
     if origin.startswith("_"):
         if splice and splice[0] == 0:
@@ -118,10 +145,16 @@ def _single_child_only(children):
 class Tables:
     """The action table as rows that point at rows: a shift or goto entry holds the next state's row itself and
     a reduction its (size, callback, goto symbol), so the driver's stacks hold rows and no state number is ever
-    looked up while parsing."""
+    looked up while parsing.
 
-    def __init__(self, grammar: GrammarTables, builder) -> None:
-        reductions = [(rule.size, _make_callback(rule, builder), sys.intern(rule.origin)) for rule in grammar.rules]
+    ``growing`` tables build repetitions in place (:class:`_Growing`): for the whole-file fast path, whose
+    partial results are thrown away on failure. Error recovery snapshots the parser's stacks and needs the
+    immutable chains (:class:`_Inline`) of the default tables.
+    """
+
+    def __init__(self, grammar: GrammarTables, builder, *, growing: bool = False) -> None:
+        reductions = [(rule.size, _make_callback(rule, builder, growing), sys.intern(rule.origin))
+                      for rule in grammar.rules]
         rows: dict[int, dict[str, tuple]] = {state: {} for state in grammar.states}
         for state, actions in grammar.states.items():
             row = rows[state]

@@ -41,9 +41,17 @@ class RapidParser:
         self.builder = AstBuilder()
         # lark builds the LALR tables (cached, see tables.py); tokenizing and driving are ours (see lexer.py and
         # lalr.py for why).
-        grammar = grammar_tables()
-        self.tables = Tables(grammar, self.builder)
-        self.punct_types = punctuation_types(grammar.punctuation)
+        self.grammar = grammar_tables()
+        self.fast_tables = Tables(self.grammar, self.builder, growing=True)
+        self._tables: Tables | None = None
+        self.punct_types = punctuation_types(self.grammar.punctuation)
+
+    @property
+    def tables(self) -> Tables:
+        """The tables error recovery drives (built when a file first needs recovery)."""
+        if self._tables is None:
+            self._tables = Tables(self.grammar, self.builder)
+        return self._tables
 
     def tokens(self, text: str, start: int = 0, end: int | None = None):
         return tokenize(text, self.punct_types, start, end)
@@ -51,7 +59,7 @@ class RapidParser:
     def parse(self, source: SourceFile) -> ParseResult:
         self.builder.begin(source.lines)
         try:
-            program = run(self.tables, "start", self.tokens(source.text))
+            program = run(self.fast_tables, "start", self.tokens(source.text))
         except ParseFailure:
             from rapidlint.syntax.recovery import recover
 
