@@ -236,17 +236,42 @@ def module_rows(args, rows: list[Row], results: dict) -> None:
     tiny.write_text(TINY, encoding="utf-8")
     lines = text.count("\n")
 
+    labels = (("structural", "RL1"), ("structural + semantic", "RL1,RL2"))
+    linters = {label: Linter(config=Config(select=select.split(",")), no_plugins=True) for label, select in labels}
+    reports = {label: linter.lint_source(text, "bench_module.mod") for label, linter in linters.items()}
+    # In-process samples are taken in blocks between the peer's runs, so that both tools are measured over the
+    # same stretch of time: on a shared 2-core VM the speed of both drifts by 10-20 % within minutes.
+    samples: dict[str, list[tuple[float, float]]] = {label: [] for label, _ in labels}
+
+    def sample_block() -> None:
+        for label, linter in linters.items():
+            for _ in range(args.repeats):
+                c0, w0 = time.process_time(), time.perf_counter()
+                linter.lint_source(text, "bench_module.mod")
+                samples[label].append((time.perf_counter() - w0, time.process_time() - c0))
+
     peer = None
     peer_tiny = None
     if PEER_PYTHON.is_file() and not args.no_peer:
         def peer_ok(r: ProcResult) -> str | None:
             return None if "No RAPID format errors" in r.stdout else f"rapidchecker reported: {r.stdout[-300:]}"
 
-        peer = time_proc(python_cmd(str(PEER_PYTHON), "rapidchecker", module.name), args.peer_repeats, cwd=OUT,
-                         check=peer_ok, warm=False)
+        peer_cmd = python_cmd(str(PEER_PYTHON), "rapidchecker", module.name)
+        runs = []
+        for _ in range(args.peer_repeats):
+            sample_block()
+            runs.append(run_proc(peer_cmd, OUT))
+        sample_block()
+        problem = peer_ok(runs[0])
+        if problem:
+            raise RuntimeError(f"rapidchecker …: {problem}")
+        peer = Timing(statistics.median(r.wall for r in runs), statistics.median(r.cpu for r in runs),
+                      max(r.maxrss for r in runs), "rss", len(runs))
         peer_tiny = time_proc(python_cmd(str(PEER_PYTHON), "rapidchecker", tiny.name), args.peer_repeats, cwd=OUT,
                               warm=False)
         results["rapidchecker"] = peer.__dict__
+    else:
+        sample_block()
     section = f"generated module, {lines} lines (100 robtargets, 55 routines)"
     if peer is not None:
         rows.append(Row(section, "rapidchecker 0.1.5, command (grammar + layout only)", fmt_s(peer.wall),
@@ -256,29 +281,35 @@ def module_rows(args, rows: list[Row], results: dict) -> None:
     else:
         rows.append(Row(section, "rapidchecker 0.1.5", "skipped", note="run bench/setup_peers.sh first"))
 
-    for label, select in (("structural", "RL1"), ("structural + semantic", "RL1,RL2")):
-        linter = Linter(config=Config(select=select.split(",")), no_plugins=True)
-        report = linter.lint_source(text, "bench_module.mod")
-        inproc = time_call(lambda: linter.lint_source(text, "bench_module.mod"), args.repeats)
+    for label, select in labels:
+        linter = linters[label]
+        walls = [w for w, _ in samples[label]]
+        inproc = Timing(statistics.median(walls), statistics.median(c for _, c in samples[label]), runs=len(walls))
+        inproc.peak = time_call(lambda: linter.lint_source(text, "bench_module.mod"), 1, warm=False).peak
+        inproc.peak_kind = "heap"
         cli = time_proc(rapidlint_cmd("check", module.name, "--select", select, "-q"), args.repeats, cwd=OUT,
                         env=_env())
         cli_tiny = time_proc(rapidlint_cmd("check", tiny.name, "--select", select, "-q"), args.repeats, cwd=OUT,
                              env=_env())
-        findings = len([d for d in report.diagnostics if d.code != "RL002"])
+        findings = len([d for d in reports[label].diagnostics if d.code != "RL002"])
         rows.append(Row(section, f"rapidlint {label}, in-process (warm)", fmt_s(inproc.wall), fmt_s(inproc.cpu),
-                        fmt_mem(inproc), note=f"{findings} findings"))
+                        fmt_mem(inproc), note=f"{findings} findings; {len(walls)} runs, fastest {fmt_s(min(walls))}"))
         rows.append(Row(section, f"rapidlint {label}, command", fmt_s(cli.wall), fmt_s(cli.cpu), fmt_mem(cli)))
         results[f"module {label}"] = {"inprocess": inproc.__dict__, "command": cli.__dict__,
                                       "command_tiny": cli_tiny.__dict__}
         if peer is not None:
-            net_peer = peer.wall - peer_tiny.wall
-            net_cli = max(cli.wall - cli_tiny.wall, 1e-6)
             ratio_inproc = peer.wall / inproc.wall
             rows.append(Row(section, f"  ratio rapidchecker / rapidlint {label}, in-process", f"{ratio_inproc:.0f}×",
                             f"{peer.cpu / inproc.cpu:.0f}×", target="≥ 100×"))
-            rows.append(Row(section, f"  ratio, both commands without start-up", f"{net_peer / net_cli:.0f}×",
-                            f"{(peer.cpu - peer_tiny.cpu) / max(cli.cpu - cli_tiny.cpu, 1e-6):.0f}×",
-                            target="≥ 100×"))
+            net_peer = peer.wall - peer_tiny.wall
+            net_cli = cli.wall - cli_tiny.wall
+            if net_cli > 0.02:
+                rows.append(Row(section, "  ratio, both commands without start-up", f"{net_peer / net_cli:.0f}×",
+                                f"{(peer.cpu - peer_tiny.cpu) / max(cli.cpu - cli_tiny.cpu, 1e-6):.0f}×",
+                                target="≥ 100×"))
+            else:  # the module adds less than the commands' own run-to-run spread: no meaningful ratio
+                rows.append(Row(section, "  ratio, both commands without start-up", "n/a",
+                                note=f"the module adds {fmt_s(max(net_cli, 0.0))} to a command, within its noise"))
             rows.append(Row(section, f"  ratio, both whole commands", f"{peer.wall / cli.wall:.0f}×",
                             f"{peer.cpu / cli.cpu:.0f}×"))
 
