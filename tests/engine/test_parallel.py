@@ -186,3 +186,21 @@ def test_command_line_jobs(tree, always_parallel, capsys):
     assert always_parallel == [2]
     assert main(["check", str(tree), "-j", "two"]) == 2
     assert "--jobs: expected a whole number" in capsys.readouterr().err
+
+
+def test_the_execution_tier_in_workers(always_parallel):
+    pytest.importorskip("pinocchio")
+    from rapidlint.cell import load_cell
+    from rapidlint.config import Config
+
+    cell = load_cell(FIX / "cells" / "seed_pick_place.yaml")  # loaded (numpy imported) before the fork
+    programs = FIX / "programs" / "seed"
+
+    def report(jobs: int):
+        return Linter(no_plugins=True, config=Config(select=["ALL"]), inputs={"cell": cell},
+                      jobs=jobs).lint_paths([programs])
+
+    sequential, shared = report(1), report(2)
+    assert always_parallel == [2]
+    same_report(sequential, shared)
+    assert {"RL300", "RL310", "RL330"} <= {d.code for d in sequential.diagnostics}
