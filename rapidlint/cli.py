@@ -81,8 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
     cfg.add_argument("--expect", metavar="KEY=VALUE,…", action="append", default=[],
                      help="what the task asked for, added to --spec: tool=…, wobj=…, signal=name[:kind], "
                           "routine=…, motion=MoveL, speed=500 (repeatable)")
-    cfg.add_argument("-j", "--jobs", type=_jobs, default=0, metavar="N",
-                     help="processes for a large run (default 0: one per available core; 1: this process only)")
+    cfg.add_argument("-j", "--jobs", type=_jobs, default=None, metavar="N",
+                     help="processes for a large run (0: one per available core, the default; 1: this process "
+                          "only; default from `jobs` in the configuration)")
     fix = check.add_argument_group("fixes")
     fix.add_argument("--fix", action="store_true", help="apply safe fixes to the files")
     fix.add_argument("--unsafe-fixes", action="store_true", help="also apply (or offer) unsafe fixes")
@@ -286,10 +287,7 @@ def _check(args: argparse.Namespace) -> int:
 
         expected = spec_from_expect(args.expect)
         inputs = {"spec": load_spec(args.spec).merged(expected) if args.spec else expected}
-    # --fix and --diff re-check the changed files and need every syntax tree in this process
-    jobs = 1 if args.fix or args.diff else args.jobs
-    linter = Linter(host=host, config=args.config, overrides=overrides, verbose=args.verbose, inputs=inputs,
-                    jobs=jobs)
+    linter = Linter(host=host, config=args.config, overrides=overrides, verbose=args.verbose, inputs=inputs)
     base_config = linter.resolver.for_path(Path(args.stdin_filename) if use_stdin and args.stdin_filename
                                            else (Path(paths[0]) if not use_stdin else None))
 
@@ -302,6 +300,10 @@ def _check(args: argparse.Namespace) -> int:
                             quiet=args.quiet, unsafe_fixes=args.unsafe_fixes, fix_mode=args.fix)
     formatter = formats[fmt_name](options)
     fail_on = args.fail_on or base_config.fail_on
+    # --fix and --diff re-check the changed files and need every syntax tree in this process
+    if not (args.fix or args.diff):
+        jobs = args.jobs if args.jobs is not None else base_config.jobs
+        linter.jobs = 0 if jobs is None else jobs
     _START_UP.done()
 
     if use_stdin:

@@ -19,6 +19,7 @@ Example (``pyproject.toml``)::
     per-file-ignores = { "legacy/*.mod" = ["style"] }
     external = ["SharedData"]        # modules/symbols loaded on the controller but not in this repository
     cell = "cell/cell.yaml"
+    jobs = 1                         # `rapidlint check` in one process (default 0: one per core)
 
     [tool.rapidlint.rules.line-too-long]
     max = 120
@@ -67,6 +68,8 @@ class Config(BaseModel):
         external: modules or symbols assumed to exist on the controller although no file here defines them.
         io, cell, spec: paths of the optional inputs (EIO.cfg, cell description, task specification).
         output_format: default ``--output-format``.
+        jobs: default ``--jobs`` of ``rapidlint check`` (0: one process per core; 1: one process), read from the
+            configuration of the first path, like ``output_format``.
         rules: rule name → options (validated by the rule's ``config_model``).
         plugins: plugin section → options (validated by the plugin's model).
     """
@@ -87,6 +90,7 @@ class Config(BaseModel):
     cell: str | None = None
     spec: str | None = None
     output_format: str | None = None
+    jobs: int | None = Field(default=None, ge=0)
     rules: dict[str, dict[str, Any]] = Field(default_factory=dict)
     plugins: dict[str, dict[str, Any]] = Field(default_factory=dict)
 

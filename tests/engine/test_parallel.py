@@ -204,3 +204,18 @@ def test_the_execution_tier_in_workers(always_parallel):
     assert always_parallel == [2]
     same_report(sequential, shared)
     assert {"RL300", "RL310", "RL330"} <= {d.code for d in sequential.diagnostics}
+
+
+def test_jobs_from_the_configuration(tree, always_parallel, capsys, monkeypatch):
+    from rapidlint.cli import main
+
+    (tree / "rapidlint.toml").write_text("jobs = 3\n", encoding="utf-8")
+    monkeypatch.chdir(tree)
+    assert main(["check", ".", "-q", "--output-format", "json"]) == 1
+    assert main(["check", ".", "-q", "--output-format", "json", "-j", "1"]) == 1  # the command line wins
+    assert always_parallel == [3]
+    capsys.readouterr()
+    (tree / "rapidlint.toml").write_text("jobs = -1\n", encoding="utf-8")
+    assert main(["check", "."]) == 2
+    err = capsys.readouterr().err
+    assert "rapidlint.toml" in err and "jobs" in err
