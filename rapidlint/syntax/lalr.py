@@ -60,6 +60,14 @@ class _Growing(list):
 
     __slots__ = ()
 
+    @classmethod
+    def link(cls, prev: "_Growing | None", items: list) -> "_Growing":
+        """What ``_Inline(prev, items)`` is on the recovery path: the predecessor, grown by ``items``."""
+        if prev is None:
+            return cls(items)
+        prev.extend(items)
+        return prev
+
     def flatten(self) -> list:
         return self
 
@@ -87,35 +95,20 @@ def _make_callback(rule: RuleShape, builder, growing: bool = False):
     splice = rule.inlined
     expand1 = rule.expand1
 
-    if origin.startswith("_") and growing:
-        if splice and splice[0] == 0:
-            rest = tuple(i - 1 for i in splice[1:])
-
-            def growing_callback(children, rest=rest):
-                grown = children[0]
-                grown.extend(_spliced(children[1:], rest) if rest else children[1:])
-                return grown
-        elif splice:
-            def growing_callback(children, splice=splice):
-                return _Growing(_spliced(children, splice))
-        else:
-            def growing_callback(children):
-                return _Growing(children)
-        return growing_callback
-
     if origin.startswith("_"):
+        link = _Growing.link if growing else _Inline
         if splice and splice[0] == 0:
             rest = tuple(i - 1 for i in splice[1:])
 
-            def inline_callback(children, rest=rest):
+            def inline_callback(children, rest=rest, link=link):
                 tail = children[1:]
-                return _Inline(children[0], _spliced(tail, rest) if rest else tail)
+                return link(children[0], _spliced(tail, rest) if rest else tail)
         elif splice:
-            def inline_callback(children, splice=splice):
-                return _Inline(None, _spliced(children, splice))
+            def inline_callback(children, splice=splice, link=link):
+                return link(None, _spliced(children, splice))
         else:
-            def inline_callback(children):
-                return _Inline(None, children)
+            def inline_callback(children, link=link):
+                return link(None, children)
         return inline_callback
 
     target = getattr(builder, rule.alias or origin, None)
