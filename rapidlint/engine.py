@@ -237,9 +237,10 @@ def _without_cyclic_gc():
     Simply re-enabling it at the end would make the next allocation collect the youngest generation, which by then
     holds every object of the run (1.3 million on the corpus: 0.6 s). Instead the run's objects are moved to the
     oldest generation in one step (``freeze`` + ``unfreeze`` merge the generation lists without scanning them), as
-    if they had survived the young collections; they are looked at again by the next full collection, which is
-    also when a dropped report is reclaimed. When someone else has frozen objects (a pre-fork server, say), their
-    freeze is left alone and the collector is just re-enabled.
+    if they had survived the young collections; the next full collection looks at them again. That is sound only
+    because a run creates no reference cycles: a dropped report is freed by reference counting at once (see
+    tests/engine/test_memory.py). When someone else has frozen objects (a pre-fork server, say), their freeze is
+    left alone and the collector is just re-enabled.
     """
     was_enabled = gc.isenabled()
     gc.disable()
@@ -341,9 +342,10 @@ class _Run:
             if self.linter.jobs != 1 and sum(len(plan.paths) for plan in found.plans) > 1:
                 from rapidlint import parallel  # only for runs that may be shared out
 
-                workers = parallel.worker_count(self, found)
+                items = parallel.load_items(found)
+                workers = parallel.worker_count(self, items)
             if workers > 1:
-                diagnostics, summaries = parallel.ParallelRun(self, found, workers).execute()
+                diagnostics, summaries = parallel.ParallelRun(self, found, workers, items).execute()
             else:
                 self._form_tasks(found)
                 diagnostics = self._check_tasks()

@@ -67,8 +67,8 @@ def available_cores() -> int:
         return os.cpu_count() or 1
 
 
-def worker_count(run: "_Run", found: "Discovered") -> int:
-    """How many processes should check this run (1: the sequential run)."""
+def worker_count(run: "_Run", items: list[tuple[Path, Path, bool, int]]) -> int:
+    """How many processes should check this run (1: the sequential run); ``items`` from :func:`load_items`."""
     jobs = run.linter.jobs or available_cores()
     if jobs <= 1 or not hasattr(os, "fork") or run.sources:
         return 1
@@ -77,7 +77,7 @@ def worker_count(run: "_Run", found: "Discovered") -> int:
             info = run.host.infos.get(impl.plugin_name)
             if info is None or not info.core:
                 return 1
-    sizes = [size for _, _, _, size in _load_items(found)]
+    sizes = [size for _, _, _, size in items]
     if len(sizes) < 2 or sum(sizes) < MIN_BYTES:
         return 1
     # each worker gets at least MIN_BYTES of text
@@ -106,7 +106,7 @@ class Unit:
     parse_time: float = 0.0  # of its files, as measured in the read stage
 
 
-def _load_items(found: "Discovered") -> list[tuple[Path, Path, bool, int]]:
+def load_items(found: "Discovered") -> list[tuple[Path, Path, bool, int]]:
     """Every file to read, once, in the order the sequential run reads them: (key, path, explicit, size)."""
     from rapidlint.engine import _resolve
 
@@ -194,8 +194,7 @@ class _Worker:
         if not self.alive or self.outbox is None:
             return
         try:
-            pickle.dump(message, self.outbox, protocol=pickle.HIGHEST_PROTOCOL)
-            self.outbox.flush()
+            _send(self.outbox, message)
         except (OSError, pickle.PicklingError):
             self.fail()
 
@@ -237,6 +236,11 @@ class _Worker:
             self.pid = 0
 
 
+def _send(stream: IO[bytes], message: Any) -> None:
+    pickle.dump(message, stream, protocol=pickle.HIGHEST_PROTOCOL)
+    stream.flush()
+
+
 # --------------------------------------------------------------------------------------------- one share
 
 
@@ -260,8 +264,9 @@ def _read_share(run: "_Run", share: list[LoadItem]) -> dict[Path, tuple[FileOutl
     return outlines
 
 
-def _check_units(run: "_Run", units: list[Unit], extra: list["Diagnostic"]) -> list["Diagnostic"]:
-    """Form the units' tasks from the files this process holds (parsing the others), run the rules and filter."""
+def _check_units(run: "_Run", units: list[Unit], extra: list["Diagnostic"]) -> None:
+    """Form the units' tasks from the files this process holds (parsing the others) and run the rules; ``extra``
+    (findings made elsewhere about these files) joins the raw findings for :func:`_owned_filter`."""
     tasks = []
     for unit in units:
         for shape, plan_root, robotware in unit.tasks:
@@ -280,7 +285,6 @@ def _check_units(run: "_Run", units: list[Unit], extra: list["Diagnostic"]) -> l
     run._run_rules(tasks)
     run._failed_analysis_meta()
     run.raw.extend(extra)
-    return tasks
 
 
 def _owned_filter(run: "_Run", owned: set[str]) -> list["Diagnostic"]:
@@ -293,10 +297,6 @@ def _owned_filter(run: "_Run", owned: set[str]) -> list["Diagnostic"]:
 def _child_body(run: "_Run", chunks: list[list[LoadItem]], queue: _ChunkQueue
                 ) -> Callable[[IO[bytes], IO[bytes]], None]:
     """What a worker does: read chunks from the queue and answer; then check what it is sent and answer."""
-    def send(outbox: IO[bytes], answer: Any) -> None:
-        pickle.dump(answer, outbox, protocol=pickle.HIGHEST_PROTOCOL)
-        outbox.flush()
-
     def body(inbox: IO[bytes], outbox: IO[bytes]) -> None:
         from rapidlint.engine import Report
 
@@ -305,15 +305,12 @@ def _child_body(run: "_Run", chunks: list[list[LoadItem]], queue: _ChunkQueue
         errors_before = len(run.host.errors)
         read = _read_chunks(run, chunks, queue.take)
         queue.close()
-        send(outbox, read)
-        message = pickle.load(inbox)
-        if message[0] != "check":
-            return
-        units, extra = message[1], message[2]
+        _send(outbox, read)
+        units, extra = pickle.load(inbox)
         _check_units(run, units, extra)
         diagnostics = _owned_filter(run, {display for unit in units for display in unit.files})
         read_paths = {outline.path for outline, _ in read["outlines"].values() if outline is not None}
-        send(outbox, {
+        _send(outbox, {
             "diagnostics": diagnostics,
             "sources": {d: source for d, source in run.report.sources.items() if d in read_paths},
             "skipped": run.report.skipped,
@@ -329,11 +326,11 @@ def _child_body(run: "_Run", chunks: list[list[LoadItem]], queue: _ChunkQueue
 class ParallelRun:
     """One run shared out to ``count`` processes (this one included); see the module docstring."""
 
-    def __init__(self, run: "_Run", found: "Discovered", count: int):
+    def __init__(self, run: "_Run", found: "Discovered", count: int, items: list[tuple[Path, Path, bool, int]]):
         self.run = run
         self.found = found
         self.count = count
-        self.items = _load_items(found)
+        self.items = items
         self.chunks = _chunks(self.items, min(count * CHUNKS_PER_WORKER, MAX_CHUNKS))
         self.workers: list[_Worker | None] = [None] * count
         self.outlines: dict[Path, FileOutline | None] = {}
@@ -360,7 +357,7 @@ class ParallelRun:
             worker = self.workers[index]
             if worker is not None and worker.alive:
                 # also with no tasks: its answer carries the findings, sources and skips of what it read
-                worker.send(("check", assigned[index], extra[index]))
+                worker.send((assigned[index], extra[index]))
         mine = list(assigned[0])
         _check_units(run, mine, [])
         answers = {}
