@@ -21,7 +21,7 @@ interpreter; this module only reports.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import Enum
 
@@ -78,6 +78,22 @@ def _candidate(joints: Joints, s: Solution) -> Candidate:
     return Candidate(joints, s.branch, (quadrant(joints[0]), quadrant(joints[3]), quadrant(joints[5]), s.cfx))
 
 
+def _closest(sols: Sequence[Solution], fit: Callable[[Solution], Joints | None],
+             current_joints: Sequence[float] | None) -> Candidate | None:
+    """The solution whose joints, as ``fit`` places them within the limits (None: it cannot), are nearest to
+    ``current_joints`` (the first that fits when there are none)."""
+    best: Candidate | None = None
+    best_d = math.inf
+    for s in sols:
+        j = fit(s)
+        if j is None:
+            continue
+        d = 0.0 if current_joints is None else axis_distance(j, current_joints)
+        if d < best_d:
+            best, best_d = _candidate(j, s), d
+    return best
+
+
 def _least_violation(model: RobotModel, sols: Sequence[Solution]) -> tuple[Joints, tuple[float, ...]]:
     kc = model.kin
     best_j: Joints | None = None
@@ -118,30 +134,16 @@ def solve_target(
     if not raw:
         return TargetSolution(TargetStatus.out_of_reach, out_of_reach_mm=raw.out_of_reach_mm)
     sols = tuple(raw)
-    best: Candidate | None = None
-    best_d = math.inf
     if check_conf and conf is not None:
         want = tuple(int(c) for c in conf)
-        for s in sols:
-            j = fit_conf(model, s, want)
-            if j is None:
-                continue
-            d = 0.0 if current_joints is None else axis_distance(j, current_joints)
-            if d < best_d:
-                best, best_d = _candidate(j, s), d
+        best = _closest(sols, lambda s: fit_conf(model, s, want), current_joints)
         if best is not None:
             return TargetSolution(TargetStatus.ok, chosen=best, solutions=sols)
         if any(nearest_turns(model, s, s.joints) is not None for s in sols):
             return TargetSolution(TargetStatus.conf_mismatch, solutions=sols)
     else:
-        for s in sols:
-            ref = s.joints if current_joints is None else current_joints
-            j = nearest_turns(model, s, ref)
-            if j is None:
-                continue
-            d = 0.0 if current_joints is None else axis_distance(j, current_joints)
-            if d < best_d:
-                best, best_d = _candidate(j, s), d
+        best = _closest(sols, lambda s: nearest_turns(model, s, s.joints if current_joints is None else current_joints),
+                        current_joints)
         if best is not None:
             return TargetSolution(TargetStatus.ok, chosen=best, solutions=sols)
     worst, excess = _least_violation(model, sols)
