@@ -13,7 +13,7 @@ recorded; the base of a component or index expression is.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Iterator
+from typing import TYPE_CHECKING, Any, Callable, Iterator
 
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
 from rapidlint.syntax import ast
@@ -393,3 +393,18 @@ def task_references(tctx: "TaskContext") -> TaskReferences:
         for module in f.modules:
             walker.module_items(f, module)
     return out
+
+
+def unused_scope(ctx: Any) -> tuple[TaskReferences, Callable[[ast.Module], bool]] | None:
+    """What the unused-symbol rules (RL217, RL218) share: None when ``ctx.file`` is not judged at all (a system
+    module, a module shared by several programs, a file with syntax errors); else the task's references and a
+    test of whether a module's *global* symbols may be reported — not in a task without an entry routine (a
+    library), nor in a module that no other module uses and that holds no entry routine (see
+    :meth:`TaskReferences.detached`)."""
+    f, task = ctx.file, ctx.task
+    if f.is_system or f.path in task.shared or not f.syntax_ok:
+        return None
+    refs = ctx.analysis(task_references)
+    library = task.entry_routine() is None
+    entry = task.entry.lower()
+    return refs, lambda module: not library and not refs.detached(module, entry)

@@ -1,6 +1,6 @@
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation, delete
-from rapidlint.semantic.names_refs import task_references
+from rapidlint.semantic.names_refs import unused_scope
 
 
 class UnusedData(Rule):
@@ -40,22 +40,20 @@ class UnusedData(Rule):
     examples_fail = ("MODULE m\n  PROC main()\n    VAR num unused;\n    Stop;\n  ENDPROC\nENDMODULE\n",)
 
     def check(self, ctx):
-        f = ctx.file
-        task = ctx.task
-        if f.is_system or f.path in task.shared or not f.syntax_ok:
+        scope = unused_scope(ctx)
+        if scope is None:
             return
-        refs = ctx.analysis(task_references)
+        refs, globals_judged = scope
+        f = ctx.file
         table = refs.table
-        library = task.entry_routine() is None
-        entry = task.entry.lower()
         for module in f.modules:
             damaged_module = any(r.syntax_errors for r in module.routines)
-            detached = refs.detached(module, entry)
+            judge_globals = globals_judged(module)
             for syms in table.module_symbols(module).values():
                 for sym in syms:
                     if sym.kind != "data" or damaged_module or refs.dynamic_data:
                         continue
-                    if not sym.local and (library or detached):
+                    if not sym.local and not judge_globals:
                         continue
                     yield from _report(refs, sym, f, module_level=True)
             for routine in module.routines:

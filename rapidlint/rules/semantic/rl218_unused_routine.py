@@ -1,6 +1,6 @@
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation
-from rapidlint.semantic.names_refs import task_references
+from rapidlint.semantic.names_refs import unused_scope
 
 
 class UnusedRoutine(Rule):
@@ -43,18 +43,17 @@ class UnusedRoutine(Rule):
                      "  FUNC num twice(num x)\n    RETURN 2 * x;\n  ENDFUNC\nENDMODULE\n",)
 
     def check(self, ctx):
-        f = ctx.file
-        task = ctx.task
-        if f.is_system or f.path in task.shared or not f.syntax_ok:
+        scope = unused_scope(ctx)
+        if scope is None:
             return
-        refs = ctx.analysis(task_references)
+        refs, globals_judged = scope
+        f, task = ctx.file, ctx.task
         table = refs.table
-        library = task.entry_routine() is None
         entry = task.entry.lower()
         if any(not pf.syntax_ok or any(r.syntax_errors for r in pf.routines) for pf in task.files):
             return  # calls may have been lost to syntax errors anywhere in the task
         for module in f.modules:
-            detached = refs.detached(module, entry)
+            judge_globals = globals_judged(module)
             for routine in module.routines:
                 sym = next((s for s in table.module_symbols(module).get(routine.name.key, ())
                             if s.node is routine), None)
@@ -62,7 +61,7 @@ class UnusedRoutine(Rule):
                     continue
                 if routine.kind == "PROC" and (routine.name.key == entry or refs.dynamic_calls):
                     continue
-                if (library or detached) and not sym.local:
+                if not sym.local and not judge_globals:
                     continue
                 yield _finding(routine, sym)
 
