@@ -16,7 +16,6 @@ values inside the working range):
 from __future__ import annotations
 
 import argparse
-import math
 import random
 import statistics
 import sys
@@ -47,33 +46,12 @@ def _median_us(fn, args_list) -> float:
 
 
 def _urdf_error(model, joint_sets) -> tuple[float, float] | None:
-    import pinocchio as pin
+    from rapidlint.kinematics.pinocchio_model import urdf_tool0_error
 
     path = SHARED_ROBOTS / (model.reference_urdf or "")
     if not model.reference_urdf or not path.is_file():
         return None
-    full = pin.buildModelFromUrdf(str(path))
-    lock = [full.getJointId(n) for n in model.reference_urdf_passive_joints]
-    red = pin.buildReducedModel(full, lock, pin.neutral(full)) if lock else full
-    data = red.createData()
-    tool0 = red.getFrameId("tool0")
-    idx = [red.joints[red.getJointId(f"joint_{k}")].idx_q for k in range(1, 7)]
-    fix = ((0.0, 0.0, 0.0), model.reference_urdf_tool0_rot)
-    wp = wr = 0.0
-    for joints in joint_sets:
-        uq = [math.radians(v) for v in joints]
-        if model.coupled_axis3:
-            uq[2] -= uq[1]
-        q = pin.neutral(red)
-        for i, v in zip(idx, uq, strict=True):
-            q[i] = v
-        pin.framesForwardKinematics(red, data, q)
-        m = data.oMf[tool0]
-        x, y, z, w = pin.Quaternion(m.rotation).coeffs()
-        ref = F.pose_mult((tuple(float(c) * 1000.0 for c in m.translation), (w, x, y, z)), fix)
-        d, a = F.pose_distance(opw.forward(model, joints), ref)
-        wp, wr = max(wp, d), max(wr, a)
-    return wp, wr
+    return urdf_tool0_error(model, path, joint_sets)
 
 
 def main() -> None:

@@ -14,6 +14,8 @@ Uses:
 
 * :func:`fk_pinocchio` — an independent forward kinematics to verify the OPW
   solutions (:func:`solution_residual`);
+* :func:`urdf_tool0_error` — how far the OPW forward kinematics lies from a reference URDF's ``tool0`` (the
+  check that a robot model file holds the URDF's numbers);
 * :func:`singularity` — Jacobian-based closeness to a singularity (ABB event
   50026 "Close to singularity"): smallest singular value, Yoshikawa
   manipulability and condition number of the Jacobian at tool0, with the
@@ -27,13 +29,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from rapidlint.kinematics.frames import Pose, pose_distance
+from rapidlint.kinematics.frames import Pose, pose_distance, pose_mult
 from rapidlint.kinematics.models import OPWParameters, RobotModel
-from rapidlint.kinematics.opw import abb_to_chain
+from rapidlint.kinematics.opw import abb_to_chain, forward
 
 _MM = 1e-3
 _DEG = math.pi / 180.0
@@ -160,3 +163,36 @@ def singularity(robot: RobotModel, joints: Sequence[float]) -> SingularityInfo:
         condition=smax / smin if smin > 0 else math.inf,
         axis5_deg=float(joints[4]),
     )
+
+
+def urdf_tool0_error(robot: RobotModel, urdf_path: str | Path,
+                     joint_sets: Sequence[Sequence[float]]) -> tuple[float, float]:
+    """The largest (mm, degrees) difference between :func:`~rapidlint.kinematics.opw.forward` and the ``tool0``
+    frame of the robot's reference URDF over ``joint_sets`` (ABB axis values in degrees).
+
+    The URDF's passive joints (``reference_urdf_passive_joints``, e.g. a parallel arm's links) are locked at
+    zero; a coupled axis 3 is converted as the URDF expects (q3_urdf = q3_abb - q2_abb); ``tool0`` is turned by the
+    model's ``reference_urdf_tool0_rot`` into ABB's tool0 convention.
+    """
+    full = pin.buildModelFromUrdf(str(urdf_path))
+    lock = [full.getJointId(n) for n in robot.reference_urdf_passive_joints]
+    reduced = pin.buildReducedModel(full, lock, pin.neutral(full)) if lock else full
+    data = reduced.createData()
+    tool0 = reduced.getFrameId("tool0")
+    index = [reduced.joints[reduced.getJointId(f"joint_{k}")].idx_q for k in range(1, 7)]
+    fix = ((0.0, 0.0, 0.0), robot.reference_urdf_tool0_rot)
+    worst_mm = worst_deg = 0.0
+    for joints in joint_sets:
+        urdf_q = [math.radians(v) for v in joints]
+        if robot.coupled_axis3:
+            urdf_q[2] -= urdf_q[1]
+        q = pin.neutral(reduced)
+        for i, v in zip(index, urdf_q, strict=True):
+            q[i] = v
+        pin.framesForwardKinematics(reduced, data, q)
+        m = data.oMf[tool0]
+        x, y, z, w = pin.Quaternion(m.rotation).coeffs()
+        urdf_pose = pose_mult((tuple(float(c) / _MM for c in m.translation), (w, x, y, z)), fix)
+        d, a = pose_distance(forward(robot, joints), urdf_pose)
+        worst_mm, worst_deg = max(worst_mm, d), max(worst_deg, a)
+    return worst_mm, worst_deg

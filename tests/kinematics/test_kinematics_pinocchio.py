@@ -23,32 +23,14 @@ ROT_TOL_DEG = 1e-6
 
 
 def urdf_max_error(model, urdf_path, joint_sets) -> tuple[float, float]:
-    """Max (mm, deg) difference between opw.forward and the URDF's tool0 over joint sets (ABB values)."""
+    """Max (mm, deg) difference between opw.forward and the URDF's tool0 over joint sets (ABB values), after
+    checking that the URDF's joints beyond joint_1..6 are exactly the model's passive joints."""
     full = pin.buildModelFromUrdf(str(urdf_path))
     lock = [full.getJointId(n) for n in model.reference_urdf_passive_joints]
     assert all(i < full.njoints for i in lock), "a passive joint named in the model file is missing in the URDF"
     extra = {full.names[i] for i in range(1, full.njoints)} - {f"joint_{k}" for k in range(1, 7)}
     assert extra == set(model.reference_urdf_passive_joints)
-    red = pin.buildReducedModel(full, lock, pin.neutral(full)) if lock else full
-    data = red.createData()
-    tool0 = red.getFrameId("tool0")
-    idx = [red.joints[red.getJointId(f"joint_{k}")].idx_q for k in range(1, 7)]
-    fix = ((0.0, 0.0, 0.0), model.reference_urdf_tool0_rot)
-    worst_p = worst_r = 0.0
-    for joints in joint_sets:
-        urdf_q = [math.radians(v) for v in joints]
-        if model.coupled_axis3:
-            urdf_q[2] -= urdf_q[1]  # SOURCES.md: q3_urdf = q3_abb - q2_abb
-        q = pin.neutral(red)
-        for i, v in zip(idx, urdf_q):
-            q[i] = v
-        pin.framesForwardKinematics(red, data, q)
-        m = data.oMf[tool0]
-        x, y, z, w = pin.Quaternion(m.rotation).coeffs()
-        urdf_pose = F.pose_mult((tuple(float(c) * 1000.0 for c in m.translation), (w, x, y, z)), fix)
-        d, a = F.pose_distance(opw.forward(model, joints), urdf_pose)
-        worst_p, worst_r = max(worst_p, d), max(worst_r, a)
-    return worst_p, worst_r
+    return P.urdf_tool0_error(model, urdf_path, joint_sets)
 
 
 @pytest.mark.parametrize("rid", WITH_URDF)
