@@ -63,7 +63,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from rapidlint.execution.trace import IKCandidate, Joints, MotionStatus, PathFailure, PathSample, Pose
-from rapidlint.kinematics.confdata import LIMIT_TOL_DEG, TURN_AXES, axis_values, quadrant, settle_fixed_axes
+from rapidlint.kinematics.confdata import TURN_AXES, axis_values, excess_outside, quadrant, settle_fixed_axes
 from rapidlint.kinematics.frames import pose_mult, quat_angle_deg
 from rapidlint.kinematics.models import RobotModel
 from rapidlint.kinematics.opw import Solution, forward, inverse
@@ -95,19 +95,6 @@ def kin(model: RobotModel):
     kc = model.kin
     _KIN_CACHE[id(model)] = (model, kc)
     return kc
-
-
-def excess_of(lower: Sequence[float], upper: Sequence[float], j: Sequence[float]) -> tuple[float, ...]:
-    """Per-axis distance outside [lower, upper] (0.0 inside), as confdata.limit_excess, without model lookups."""
-    out = []
-    for q, lo, hi in zip(j, lower, upper):
-        if q < lo - LIMIT_TOL_DEG:
-            out.append(lo - q)
-        elif q > hi + LIMIT_TOL_DEG:
-            out.append(q - hi)
-        else:
-            out.append(0.0)
-    return tuple(out)
 
 
 def axis_distance(a: Sequence[float], b: Sequence[float]) -> float:
@@ -183,7 +170,7 @@ def _least_excess(model: RobotModel, sols: Sequence[Solution]) -> tuple[Joints, 
             if vals:
                 j[i] = min(vals, key=lambda v, q=j[i]: abs(v - q))
         jt = tuple(j)
-        e = excess_of(lower, upper, jt)
+        e = excess_outside(lower, upper, jt)
         total = sum(e)
         if total < best_total:
             best, best_total = (jt, e), total
@@ -354,7 +341,8 @@ def follow_cartesian(
     lower, upper = kc.lower, kc.upper
     prev = tuple(float(x) for x in start)
     prev_s = 0.0
-    samples: list[PathSample] = [PathSample(0.0, prev, tcp_at(0.0), tool0_at(0.0), excess_of(lower, upper, prev), None)]
+    first = PathSample(0.0, prev, tcp_at(0.0), tool0_at(0.0), excess_outside(lower, upper, prev), None)
+    samples: list[PathSample] = [first]
     failure: PathFailure | None = None
     worst_excess: list[float] = [0.0] * 6
     end_cfx: int | None = None
@@ -377,7 +365,7 @@ def follow_cartesian(
             else:
                 failure = PathFailure("conf_change", len(samples), s_jump,
                                       "the nearest joint solution jumps: the path needs a configuration change")
-        excess = excess_of(lower, upper, j)
+        excess = excess_outside(lower, upper, j)
         if any(e > 0.0 for e in excess):
             for i, e in enumerate(excess):
                 worst_excess[i] = max(worst_excess[i], e)
@@ -430,7 +418,7 @@ def joint_path(
         s = k / n
         j = tuple(a + (b - a) * s for a, b in zip(start, end))
         tcp, t0 = tcp_of(j)
-        out.append(PathSample(s, j, tcp, t0, excess_of(lower, upper, j), None))
+        out.append(PathSample(s, j, tcp, t0, excess_outside(lower, upper, j), None))
     return out
 
 

@@ -100,8 +100,16 @@ def limit_excess(model: RobotModel, joints: Sequence[float]) -> tuple[float, ...
     The caller names the axes (axis 5 is the usual one, ABB event 50027 / 50050).
     """
     kc = model.kin
+    if len(joints) != len(kc.lower):
+        raise ValueError(f"{len(joints)} axis values for a robot with {len(kc.lower)} axes")
+    return excess_outside(kc.lower, kc.upper, joints)
+
+
+def excess_outside(lower: Sequence[float], upper: Sequence[float], joints: Sequence[float]) -> tuple[float, ...]:
+    """Per-axis distance outside [lower, upper] (0.0 inside, with the LIMIT_TOL_DEG tolerance): :func:`limit_excess`
+    for callers that hold the limits already (the motion sampler, per path sample)."""
     out = []
-    for q, lo, hi in zip(joints, kc.lower, kc.upper, strict=True):
+    for q, lo, hi in zip(joints, lower, upper):
         if q < lo - LIMIT_TOL_DEG:
             out.append(lo - q)
         elif q > hi + LIMIT_TOL_DEG:
