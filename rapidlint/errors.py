@@ -14,8 +14,8 @@ class UsageError(RapidlintError):
     """Bad command-line use: an unknown selector, a missing path, conflicting options."""
 
 
-class ConfigError(RapidlintError):
-    """A configuration file (or a CLI override) that does not validate.
+class LocatedError(RapidlintError):
+    """An error in a file the user wrote, read as ``path:line: key: message``.
 
     ``path`` is the file, ``key`` the dotted key as written in it (``tool.rapidlint.select``), ``line`` the 1-based
     line of that key when it could be found.
@@ -34,6 +34,10 @@ class ConfigError(RapidlintError):
             where = self.path + (f":{self.line}" if self.line else "") + ": "
         key = f"{self.key}: " if self.key else ""
         return f"{where}{key}{self.message}"
+
+
+class ConfigError(LocatedError):
+    """A configuration file (or a CLI override) that does not validate."""
 
 
 class PluginError(RapidlintError):

@@ -27,7 +27,7 @@ from typing import Any, Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from rapidlint.errors import RapidlintError, UsageError
+from rapidlint.errors import LocatedError, UsageError
 
 RapidName = Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]{0,31}$")]
 SignalKind = Literal["di", "do", "ai", "ao", "gi", "go"]
@@ -42,20 +42,8 @@ _KIND_ALIASES = {"lin": "linear", "line": "linear", "linear": "linear", "joint":
                  "absolute_joint": "absolute-joint", "external": "external", "extj": "external"}
 
 
-class SpecError(RapidlintError):
+class SpecError(LocatedError):
     """A task specification that cannot be read or does not validate."""
-
-    def __init__(self, message: str, *, path: str | None = None, key: str | None = None, line: int | None = None):
-        self.message = message
-        self.path = path
-        self.key = key
-        self.line = line
-        super().__init__(str(self))
-
-    def __str__(self) -> str:
-        where = f"{self.path}:{self.line}: " if self.path and self.line else (f"{self.path}: " if self.path else "")
-        key = f"{self.key}: " if self.key else ""
-        return f"{where}{key}{self.message}"
 
 
 def motion_kind_of(instruction: str) -> str | None:
