@@ -243,7 +243,7 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
             out.params.append(None)
             out.slots.append(None)
             continue
-        if kind in ("optional", "switch", "conditional"):
+        if kind in ("optional", "switch", "conditional", "named"):  # arguments that name their parameter
             name = arg.name.text if arg.name is not None else "?"
             param = sig.param(name)
             if param is None:
@@ -252,6 +252,7 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
                 out.slots.append(None)
                 continue
             slot = sig.slots[param.slot]
+        if kind in ("optional", "switch", "conditional"):
             if not slot.optional:
                 out.problems.append(ArgProblem(
                     "backslash", f"`{param.name}` is a required parameter of {label}; it is written without `\\`",
@@ -271,14 +272,6 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
             position = max(position, slot.index + 1)
             continue
         if kind == "named":
-            name = arg.name.text if arg.name is not None else "?"
-            param = sig.param(name)
-            if param is None:
-                out.problems.append(_unknown(sig, label, name, arg))
-                out.params.append(None)
-                out.slots.append(None)
-                continue
-            slot = sig.slots[param.slot]
             if slot.optional:
                 out.problems.append(ArgProblem(
                     "backslash", f"`{param.name}` is an optional parameter of {label}; write it `\\{param.name}"
