@@ -451,13 +451,17 @@ class _Recovery:
                 opener = self.open_block(tokens, i, cand)
                 where = opener or tok
                 hint = f"add {cand} where the {cand[3:]} block ends"
+                repair = title = None
                 if opener is not None and opener.type == "IF":
                     k = tokens.index(opener)
-                    if any(a.type == "ELSE" and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos)
-                           for a, b in zip(tokens[k:i], tokens[k + 1:i])):
-                        hint = "`ELSE IF` opens a second IF that needs its own ENDIF: write ELSEIF"
+                    pair = next(((a, b) for a, b in zip(tokens[k:i], tokens[k + 1:i]) if a.type == "ELSE"
+                                 and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos)), None)
+                    if pair is not None:
+                        hint = "`ELSE IF` opens a second IF that needs its own ENDIF: write `ELSEIF`"
+                        # One keyword for the two words: the chain then ends at the ENDIF that is there.
+                        repair, title = (pair[0].start_pos, pair[1].end_pos, "ELSEIF"), "Replace `ELSE IF` with `ELSEIF`"
                 note(P.UNCLOSED_BLOCK, f"{cand[3:]} is not closed: expected {cand} before {describe(tok)} on line "
-                     f"{self.line(tok.start_pos)}", where.start_pos, where.end_pos, hint)
+                     f"{self.line(tok.start_pos)}", where.start_pos, where.end_pos, hint, repair, title)
             return i + 1, probe, max(quiet_until, i + 1) if cand not in ("SEMICOLON",) else quiet_until
 
         # 3. stray block ends
