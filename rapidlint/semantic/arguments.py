@@ -193,6 +193,8 @@ class ArgProblem:
     message: str
     span: ast.Span
     hint: str | None = None
+    fix: Any = None  # a rapidlint.diagnostics.Fix (see rapidlint.semantic.arg_repair)
+    arg: int | None = None  # index of the argument the problem is about, when it is about one
 
 
 @dataclass(slots=True)
@@ -236,7 +238,7 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
     position = 0  # slots before this index are behind us (declaration order)
     placeholder = False
     extra_reported = False
-    for arg in args:
+    for n, arg in enumerate(args):
         kind = arg.kind
         if kind == "placeholder" or isinstance(arg.value, ast.Placeholder):
             placeholder = True
@@ -246,8 +248,13 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
         if kind in ("optional", "switch", "conditional", "named"):  # arguments that name their parameter
             name = arg.name.text if arg.name is not None else "?"
             param = sig.param(name)
+            if param is not None and kind != "named" and not sig.slots[param.slot].optional \
+                    and param.slot in used:
+                # `MoveL p, v100, z10, tool0 \Speed:=30`: the required Speed is given already, so this is an
+                # optional argument the routine does not have (arg_repair names the one that fits).
+                param = None
             if param is None:
-                out.problems.append(_unknown(sig, label, name, arg))
+                out.problems.append(_unknown(sig, label, name, arg, n))
                 out.params.append(None)
                 out.slots.append(None)
                 continue
@@ -325,7 +332,7 @@ def _place(out: Binding, sig: Signature, slot: Slot, param: FormalParam, arg: as
     return previous is not None
 
 
-def _unknown(sig: Signature, label: str, name: str, arg: ast.Argument) -> ArgProblem:
+def _unknown(sig: Signature, label: str, name: str, arg: ast.Argument, n: int | None = None) -> ArgProblem:
     names = [p.name for p in sig.params]
     close = difflib.get_close_matches(name.lower(), [n.lower() for n in names], n=1, cutoff=0.6)
     if not close:  # spelt out: `\WorkObject` for WObj, `\Timeout` for … — the real name abbreviates it
@@ -338,7 +345,7 @@ def _unknown(sig: Signature, label: str, name: str, arg: ast.Argument) -> ArgPro
         hint = f"its optional parameters are {', '.join(optional)}"
     else:
         hint = f"{label} has no optional parameters; signature: {sig.text()}"
-    return ArgProblem("unknown", f"{label} has no parameter `{name}`", arg.span, hint=hint)
+    return ArgProblem("unknown", f"{label} has no parameter `{name}`", arg.span, hint=hint, arg=n)
 
 
 def _abbreviates(short: str, long: str) -> bool:

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Iterator
 
 from rapidlint.semantic import values
+from rapidlint.semantic.arg_repair import CallText, repair
 from rapidlint.semantic.arguments import (ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
                                           user_signature)
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
@@ -1113,14 +1114,59 @@ class _Checker:
         if hit is None:
             b = bind(sig, args, node.name.span, call_name=node.name.text)
             spans = {id(a.span): i for i, a in enumerate(args)}
-            problems = [(p.kind, p.message, p.hint, spans.get(id(p.span), -1)) for p in b.problems]
+            problems = [(p.kind, p.message, p.hint, spans.get(id(p.span), -1), p.arg) for p in b.problems]
             table[key] = (b.params, b.slots, problems)
             return b
         params, slots, problems = hit
         out = Binding(params, slots)
-        for kind, message, hint, i in problems:
-            out.problems.append(ArgProblem(kind, message, args[i].span if i >= 0 else node.name.span, hint))
+        for kind, message, hint, i, arg in problems:
+            out.problems.append(ArgProblem(kind, message, args[i].span if i >= 0 else node.name.span, hint, arg=arg))
         return out
+
+    def repaired(self, sig: Signature, node: ast.ProcCall | ast.Call, binding: Binding) -> Binding:
+        """The binding with its count and name problems explained from the arguments' types
+        (:mod:`rapidlint.semantic.arg_repair`); only calls with such problems get here."""
+        f = self.where.file
+        args = node.args
+
+        def accepts(p: FormalParam, i: int) -> bool | None:
+            value = args[i].value
+            t = self.peek(value) if value is not None else UNKNOWN
+            if not t.known or p.switch:
+                return None
+            pairs = self.accepted(sig, (p,))
+            if any(not et.known for _, et in pairs):
+                return None
+            return any(compatible(et, t) for _, et in pairs)
+
+        text = f.text
+        statement = isinstance(node, ast.ProcCall)
+        start = node.name.span.end
+        end = args[-1].span.end if args else start
+        if not statement:
+            paren = text.find("(", start)
+            start = paren + 1 if paren >= 0 else start
+            close = text.find(")", end)
+            end = close + 1 if close >= 0 and close < node.span.end + 1 else node.span.end
+        call = CallText(lambda n: " ".join(f.span_text(n.span).split()), text, node.name.span.start, start, end,
+                        statement)
+        return repair(sig, args, binding, accepts, call, node.name.text)
+
+    def peek(self, e: ast.Node) -> RType:
+        """The type of a simple argument without checking it (that happens once, after binding): a literal, a
+        data name, a function call's result; UNKNOWN for anything else."""
+        cls = type(e)
+        if cls is ast.NameRef:
+            return self._resolve(e)[1]
+        if cls in _LITERALS:
+            return _LITERALS[cls]
+        if cls is ast.Call:
+            sig = self.signature(self.routine_symbol(e), "func")
+            if sig is not None and sig.returns and sig.builtin:
+                return self.env.builtin(sig.returns)
+        if cls is ast.Unary and type(e.operand) is ast.NumLit:
+            return NUM
+        return UNKNOWN
 
     def arguments(self, node: ast.ProcCall | ast.Call, sym: Symbol | None, sig: Signature | None,
                   depth: int) -> None:
@@ -1135,13 +1181,18 @@ class _Checker:
             return
         shifted = False
         if sig.trusted:
+            repaired = False
+            if any(p.kind in ("missing", "too-many", "unknown") for p in binding.problems):
+                binding = self.repaired(sig, node, binding)
+                site.binding = binding
+                repaired = True
             for p in binding.problems:
                 if p.kind in ("exclusive", "order") and sig.confidence != "high":
                     continue  # the catalog is not sure enough of the slot structure
-                self.issue("arg-" + p.kind, p.span, p.message, p.hint)
-            # With a required argument missing or extra, positional arguments sit in the wrong slots: their
-            # type errors would only repeat the count problem.
-            shifted = any(p.kind in ("missing", "too-many") for p in binding.problems)
+                self.issue("arg-" + p.kind, p.span, p.message, p.hint, fix=p.fix)
+            # With a required argument missing or extra and no alignment by type, positional arguments sit in
+            # the wrong slots: their type errors would only repeat the count problem.
+            shifted = not repaired and any(p.kind in ("missing", "too-many") for p in binding.problems)
         for arg, param, slot in zip(node.args, binding.params, binding.slots):
             if arg.value is None:
                 continue
