@@ -3,7 +3,8 @@ from pydantic import BaseModel, Field
 from rapidlint.diagnostics import Severity
 from rapidlint.geometry.reporting import (ExecutionRule, frame_z_is_vertical, group_by_statement, instruction_label,
                                           mm, num, offs_z_literal, related_calls, rewrite_offs_z, seed_example)
-from rapidlint.rules.base import Violation
+from rapidlint.rules.base import Violation, replace
+from rapidlint.syntax.ast import Span
 
 
 class ReleaseOptions(BaseModel):
@@ -63,6 +64,25 @@ def raise_hint(outcome, raise_mm: float, least_mm: float, clearance: float, why:
     return f"{head}; {mm(least_mm)} higher is the least that clears {obstacle}"
 
 
+def raise_fix(ctx, outcome, raise_mm: float):
+    """The edit of the hint's ``Offs(p, dx, dy, dz)`` → ``Offs(p, dx, dy, dz + raise)``, when the release target is
+    written that way in a frame whose z is vertical. Unsafe: it moves the robot (the program's meaning changes)."""
+    seg = outcome.segment
+    if seg is None or not frame_z_is_vertical(seg.wobj_frame[1]):
+        return None
+    found = offs_z_literal(seg.target_text)
+    new = rewrite_offs_z(seg.target_text, found[1] + raise_mm) if found is not None else None
+    span = release_source(outcome).span
+    pf = ctx.task_context.file_of(span) if span is not None else None
+    if new is None or pf is None:
+        return None
+    k = pf.text.find(seg.target_text, span.start, span.end)
+    if k < 0:
+        return None
+    return replace(Span(k, k + len(seg.target_text)), new,
+                   f"Raise the release offset from {num(found[1])} to {num(found[1] + raise_mm)} mm", unsafe=True)
+
+
 class ReleaseInsidePart(ExecutionRule):
     """At release the held part is inside its support or another part: the TCP is inside the box.
 
@@ -95,6 +115,7 @@ class ReleaseInsidePart(ExecutionRule):
 
     code = "RL310"
     name = "release-inside-part"
+    fixable = True
     severity = Severity.error
     summary = "Held part penetrates its support or another part at release (TCP inside the box); the fix offset"
     config_model = ReleaseOptions
@@ -157,7 +178,8 @@ class ReleaseInsidePart(ExecutionRule):
             if first.event.source.span is not None:
                 related.append((f"the grip releases here ({first.event.signal} = {num(first.event.value)})",
                                 first.event.source.span, None))
-            yield Violation(msg, release_source(first).span, hint=hint, related=tuple(related))
+            yield Violation(msg, release_source(first).span, hint=hint, related=tuple(related),
+                            fix=raise_fix(ctx, first, clearance - gap))
 
     @staticmethod
     def _label(outcome) -> str:

@@ -76,6 +76,7 @@ class NameFinding:
     message: str
     hint: str | None = None
     related: tuple = ()
+    fix: Any = None
 
 
 @dataclass(eq=False)
@@ -127,7 +128,7 @@ def name_findings(tctx: "TaskContext") -> NameFindings:
         unknowns.append(_categorise(ref, table, catalog, cell, callees))
     completeness = _completeness(tctx, table, unknowns)
     out = NameFindings(completeness)
-    suggest = _Suggester(table)
+    suggest = _Suggester(table, tctx)
     once: dict[tuple[str, str], NameFinding] = {}
     counts: dict[tuple[str, str], int] = {}
     given: dict[tuple[str, str, str], tuple[str, str]] = {}  # assumption already made for this name and use
@@ -283,12 +284,15 @@ def _verdict(u: _Unknown, table: TaskSymbols, c: Completeness, suggest: "_Sugges
                            f"{other}; otherwise use a RobotWare {table.catalog.robotware} equivalent. "
                            f"{item.name}: {item.summary}")
     if cat == "hallucination":
+        meant = suggest.meant(ref, curated=True)
+        advice = u.detail + (f" — here: `{meant.call}`" if meant is not None else "")
+        fix = meant.fix if meant is not None else None
         if c.looks_incomplete:
             return NameFinding(ASSUMED_EXTERNAL, ref, "warning",
                                f"`{text}` is not declared in this task and is not RAPID; assumed to be a "
                                f"{_ROLE_WORDS[role]} of a module that is not given",
-                               f"{u.detail} (The task looks incomplete: {_reasons(c)}.)")
-        return NameFinding(_code(role), ref, "error", _unknown_message(ref, table), u.detail)
+                               f"{advice} (The task looks incomplete: {_reasons(c)}.)", fix=fix)
+        return NameFinding(_code(role), ref, "error", _unknown_message(ref, table), advice, fix=fix)
     if cat == "signal":
         kind = u.detail
         what = f"{KIND_WORDS[kind]} (signal{kind})" if kind else "I/O signal"
@@ -321,6 +325,16 @@ def _verdict(u: _Unknown, table: TaskSymbols, c: Completeness, suggest: "_Sugges
                            f"A controller needs a declaration such as PERS {type_name} {text} := [...]; the "
                            f"simulation takes it from the cell description.")
     # plain
+    meant = suggest.meant(ref) if role in (CALL, FUNC) and not suggest.declared(ref) else None
+    if meant is not None:
+        # Close to a built-in in name and in the arguments it is given: the built-in is what was meant, whatever
+        # else the task lacks (a routine of a missing module would hardly share both).
+        what = "instruction" if role == CALL else "function"
+        sig = table.catalog.signature(meant.name) if table.catalog is not None else None
+        return NameFinding(_code(role), ref, "error",
+                           f"unknown {what} `{text}`: RAPID has no {what} of that name and nothing in the task "
+                           f"declares it; the built-in {meant.name} takes these arguments",
+                           f"write `{meant.call}`" + (f" ({sig})" if sig else ""), fix=meant.fix)
     typo = not c.reasons and ((role in (CALL, FUNC, TYPE) and suggest.builtin(ref)) or suggest.declared(ref))
     if c.known_complete or typo:
         return NameFinding(_code(role), ref, "error", _unknown_message(ref, table), suggest.hint(ref, role))
@@ -369,11 +383,42 @@ def _unknown_message(ref: Ref, table: TaskSymbols) -> str:
 class _Suggester:
     """Did-you-mean candidates from the task's declarations and the catalog, by role."""
 
-    def __init__(self, table: TaskSymbols):
+    def __init__(self, table: TaskSymbols, tctx: "TaskContext | None" = None):
         self.table = table
-        self._pools: dict[str, dict[str, str]] = {}
+        self.tctx = tctx
+        self._types: Any = False
         self._names: dict[tuple[str, str], list[str]] = {}
         self._typos: dict[tuple[str, str], bool] = {}
+        self._pools: dict[str, dict[str, str]] = {}
+
+    def meant(self, ref: Ref, curated: bool = False):
+        """The built-in routine the unknown call ``ref`` most likely meant (:mod:`names_builtin`), or None; with
+        ``curated`` only among the curated table's ``see`` names."""
+        from rapidlint.semantic.names_builtin import meant_builtin
+
+        cat = self.table.catalog
+        if cat is None or ref.role not in (CALL, FUNC):
+            return None
+        pool = cat.instructions if ref.role == CALL else cat.functions
+        among = None
+        if curated:
+            h = cat.hallucinations.get(ref.key)
+            among = h.see if h is not None else ()
+        return meant_builtin(ref.name.text, ref.node, pool, self.types(ref), ref.file, among=among)
+
+    def types(self, ref: Ref):
+        """The task's types (computed only when an unknown call needs them), checked for the file of ``ref``."""
+        if self._types is False:
+            self._types = None
+            if self.tctx is not None:
+                from rapidlint.semantic.types import task_types
+                try:
+                    self._types = self.tctx.analysis(task_types)
+                except Exception:  # noqa: BLE001 - a names finding must not depend on the type checker
+                    self._types = None
+        if self._types is not None:
+            self._types.ensure(ref.file)
+        return self._types
 
     def _user_pool(self, role: str) -> dict[str, str]:
         """Names the task declares for a use in ``role``: key → spelling."""
@@ -514,4 +559,4 @@ def violations(ctx: Any, code: str):
             continue
         yield Violation(f.message, f.ref.name.span, hint=f.hint, severity=Severity(f.severity),
                         routine=f.ref.routine.name.text if f.ref.routine is not None else None,
-                        related=f.related)
+                        related=f.related, fix=f.fix)
