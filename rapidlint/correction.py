@@ -10,7 +10,7 @@
 
 The prompt holds, in this order: one line saying what was found; the task specification (when given); the
 findings to fix (errors and warnings), numbered and grouped by routine, each with its line, the source line, the
-hint (with its numbers) and the suggested fix — findings of one code beyond the third in a routine are folded
+hint (with its numbers) and the suggested fix, shown as ``- old`` / ``+ new`` lines of the program — findings of one code beyond the third in a routine are folded
 into one line ("… and 11 more RL204"); the *grounding*: catalog signature and one-line summary of every built-in
 instruction, function and data type the findings touch, and the catalog's advice for names that do not exist in
 RAPID; info findings as brief notes; the cell (robot, tools, work objects, signals) when given; the program; and
@@ -53,7 +53,8 @@ RETURN_INSTRUCTION = (
     "functions or data types that are not in the reference above or declared in the module."
 )
 
-_IDENT = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+# Names that may be catalog entries; `\\WObj` is an argument name, not the (non-existent) type `wobj`.
+_IDENT = re.compile(r"(?<![\\A-Za-z0-9_])[A-Za-z][A-Za-z0-9_]*")
 _BACKTICKED = re.compile(r"`([^`]+)`")
 _STRING = re.compile(r'"(?:[^"]|"")*"?')
 _ROUTINE_HEAD = re.compile(r"^[ \t]*(?:LOCAL[ \t]+)?(PROC|TRAP|FUNC[ \t]+[A-Za-z][A-Za-z0-9_]*)[ \t]+"
@@ -175,7 +176,7 @@ def _findings_section(diagnostics: list[Diagnostic], source: str, lines_of: list
                 names[d.code] = d.name
                 continue
             number += 1
-            out += _finding(number, d, lines_of)
+            out += _finding(number, d, lines_of, source)
         for code, rest in folded.items():
             lines = _line_list(d.location.line for d in rest)
             out.append(f"  … and {len(rest)} more {code} {rest[0].name} in this "
@@ -186,7 +187,7 @@ def _findings_section(diagnostics: list[Diagnostic], source: str, lines_of: list
     return out
 
 
-def _finding(number: int, d: Diagnostic, lines_of: list[str]) -> list[str]:
+def _finding(number: int, d: Diagnostic, lines_of: list[str], source: str = "") -> list[str]:
     loc = d.location
     where = f"line {loc.line}" if loc.line == loc.end_line else f"lines {loc.line}-{loc.end_line}"
     head = f"  {number}. {where}, col {loc.column}: {d.code} {d.name} ({d.severity.value}): {d.message}"
@@ -200,14 +201,36 @@ def _finding(number: int, d: Diagnostic, lines_of: list[str]) -> list[str]:
     if d.hint:
         out.append(f"     hint: {d.hint}")
     if d.fix is not None:
-        edits = [e for e in d.fix.edits]
-        replacement = ""
-        if len(edits) == 1 and len(edits[0].content) <= 80 and "\n" not in edits[0].content:
-            replacement = f" (write `{edits[0].content}`)" if edits[0].content else " (delete the text)"
-        out.append(f"     fix: {d.fix.message}{replacement}")
+        out.append(f"     fix ({d.fix.applicability}): {d.fix.message}")
+        diff = fix_diff(source, d.fix) if source else None
+        if diff is not None:
+            out += [f"     {line}" for line in diff]
+        else:
+            edits = list(d.fix.edits)
+            if len(edits) == 1 and len(edits[0].content) <= 80 and "\n" not in edits[0].content:
+                out[-1] += f" (write `{edits[0].content}`)" if edits[0].content else " (delete the text)"
     for related in d.related[:3]:
         out.append(f"     see line {related.location.line}: {related.message}")
     return out
+
+
+def fix_diff(source: str, fix: Any, max_lines: int = 4) -> list[str] | None:
+    """The lines a fix changes as ``- old`` / ``+ new`` diff lines (indentation kept), or None when its edits fall
+    outside the text or span more than ``max_lines`` lines (a moved block is better described than shown)."""
+    edits = sorted(fix.edits, key=lambda e: (e.start, e.end))
+    if not edits or any(e.start > e.end or e.end > len(source) for e in edits):
+        return None
+    first = source.rfind("\n", 0, edits[0].start) + 1
+    stop = source.find("\n", max(e.end for e in edits))
+    last = len(source) if stop < 0 else stop
+    old = source[first:last]
+    new = old
+    for e in reversed(edits):
+        new = new[: e.start - first] + e.content + new[e.end - first:]
+    old_lines, new_lines = old.split("\n"), new.split("\n")
+    if len(old_lines) > max_lines or len(new_lines) > max_lines:
+        return None
+    return [f"- {line}" for line in old_lines] + [f"+ {line}" for line in new_lines if new_lines != [""]]
 
 
 def _notes_section(notes: list[Diagnostic]) -> list[str]:
