@@ -32,7 +32,8 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Iterator
 
 from rapidlint.semantic import values
-from rapidlint.semantic.arg_repair import CallText, repair
+from rapidlint.semantic.arg_repair import DEFAULTS, CallText, repair
+from rapidlint.semantic.value_repair import no_init_repair, repair_of
 from rapidlint.semantic.arguments import (ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
                                           user_signature)
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
@@ -757,7 +758,7 @@ class _Checker:
             # Signal data can have no initial value at all: RL223 (invalid-signal-declaration) says so, once.
             if not isinstance(d.init, ast.Aggregate) and not compatible(decl_t, t) \
                     and not d.type.key.startswith("signal"):
-                self.mismatch(d.init, decl_t, t, f"initial value of `{d.name.text}`")
+                self.mismatch(d.init, decl_t, t, f"initial value of `{d.name.text}`", d)
             if d.storage == "CONST":
                 bad = self.non_constant(d.init)
                 if bad is not None:
@@ -1269,13 +1270,22 @@ class _Checker:
                        f"{callee} moves to a jointtarget, but `{_text(self.where.file, arg.value)}` is a robtarget",
                        hint="for a robtarget use MoveJ or MoveL; to get joint angles use CalcJointT(p, tool)")
             return
+        message = f"argument {names} of {callee} must be {want}, not {t}"
+        if len(expected) == 1:
+            repair = repair_of(arg.value, expected[0], t, _text(self.where.file, arg.value))
+            if repair is not None:
+                self.issue("arg-type", arg.value.span, message, hint=repair.hint, fix=repair.fix)
+                return
         hint = None
         if "string" in keys and value_key(t) in NUMERIC:
-            hint = "convert with NumToStr(value, decimals) or ValToStr(value)"
+            hint = f"convert with `NumToStr({_text(self.where.file, arg.value)}, 0)` or `ValToStr(value)`"
         elif keys & NUMERIC and t.key == "string":
-            hint = "convert with StrToVal(text, num_var) first"
-        self.issue("arg-type", arg.value.span, f"argument {names} of {callee} must be {want}, not {t}",
-                   hint=hint or f"signature: {sig.text()}")
+            hint = f"convert first: `ok := StrToVal({_text(self.where.file, arg.value)}, nValue);`, then pass `nValue`"
+        else:
+            example = next((DEFAULTS[k] for k in keys if k in DEFAULTS), None)
+            if example is not None:
+                hint = f"give a {want} here, such as `{example}` (signature: {sig.text()})"
+        self.issue("arg-type", arg.value.span, message, hint=hint or f"signature: {sig.text()}")
 
     def reference_argument(self, sig: Signature, arg: ast.Argument, p: FormalParam) -> None:
         """A VAR/PERS/INOUT/REF parameter needs data (a variable, persistent, element or component)."""
@@ -1360,9 +1370,18 @@ class _Checker:
 
     # ------------------------------------------------------------------------------------------------ checks
 
-    def mismatch(self, e: ast.Node, expected: RType, actual: RType, what: str) -> None:
+    def mismatch(self, e: ast.Node, expected: RType, actual: RType, what: str,
+                 decl: ast.DataDecl | None = None) -> None:
         if _is_ctime(e) and expected.key in NUMERIC:
             self.issue("ctime", e.span, f"{what}: CTime() returns a string, not {expected}", hint=CTIME_HINT)
+            return
+        f = self.where.file
+        repair = no_init_repair(decl, f.text) if decl is not None else None
+        if repair is None:
+            repair = repair_of(e, expected, actual, _text(f, e))
+        if repair is not None:
+            self.issue("assign-type", e.span, f"{what}: {actual} value where {expected} is required",
+                       hint=repair.hint, fix=repair.fix)
             return
         hint = None
         if expected.key == "string" and value_key(actual) in NUMERIC:

@@ -1,0 +1,141 @@
+"""What to write instead of a value of the wrong type: the repair text, and a fix when it is unambiguous.
+
+The type checker knows the expected and the actual type of an initial value, an assignment, a RETURN or an
+argument; this module turns the common slips of generated code into the exact text to write:
+
+* ``VAR bool b := 0;`` → ``FALSE`` (and ``1`` → ``TRUE``); ``RETURN 1;`` in a bool FUNC → ``RETURN TRUE;``;
+* a number written as a string (``"5"`` for a num) → ``5``; a number where a string goes → ``NumToStr(n, 0)``;
+* ``VAR clock c := 0;`` → remove ``:= 0`` (clock data cannot be initialised);
+* a bare number where speeddata or zonedata goes (``MoveL p, 100, …``) → the predefined ``v100`` / ``z10``
+  (the nearest one when there is none of that value; ``0`` as a zone is ``fine``).
+
+Safe fixes keep what the program says (0 is false, the text "5" is the number 5); the others pick a value and are
+unsafe.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from rapidlint.diagnostics import Edit, Fix
+from rapidlint.syntax import ast
+
+SPEEDS = (5, 10, 20, 30, 40, 50, 60, 80, 100, 150, 200, 300, 400, 500, 600, 800, 1000, 1500, 2000, 2500, 3000, 4000,
+          5000, 6000, 7000)
+ZONES = (0, 1, 5, 10, 15, 20, 30, 40, 50, 60, 80, 100, 150, 200)
+NUMERIC = ("num", "dnum")
+# Types whose data cannot have an initial value (the controller sets them).
+NO_INIT = ("clock",)
+
+
+@dataclass(slots=True)
+class Repair:
+    hint: str
+    fix: Fix | None = None
+
+
+def _replace(node: ast.Node, text: str, message: str, safe: bool) -> Fix:
+    return Fix(message=message, applicability="safe" if safe else "unsafe",
+               edits=(Edit(start=node.span.start, end=node.span.end, content=text),))
+
+
+def _number(e: ast.Node) -> float | None:
+    if isinstance(e, ast.NumLit):
+        return e.value
+    if isinstance(e, ast.Unary) and e.op == "-" and isinstance(e.operand, ast.NumLit):
+        return -e.operand.value
+    return None
+
+
+def _num_text(v: float) -> str:
+    return str(int(v)) if v == int(v) else repr(v)
+
+
+def value_repair(e: ast.Node, expected: str, actual: str, text: str, *, expected_dims: int = 0,
+                 actual_dims: int = 0) -> Repair | None:
+    """The repair of value ``e`` (source ``text``) of type ``actual`` where ``expected`` is required (type keys,
+    lower case), or None when there is nothing specific to write."""
+    if expected_dims or actual_dims:
+        return None
+    n = _number(e)
+    if expected == "bool":
+        if n is not None and n in (0, 1):
+            word = "TRUE" if n == 1 else "FALSE"
+            return Repair(f"a bool is TRUE or FALSE: write `{word}`", _replace(e, word, f"Write `{word}`", True))
+        if n is not None:
+            return Repair("a bool is TRUE or FALSE: write `TRUE` (or compare: `x <> 0`)",
+                          _replace(e, "TRUE", "Write `TRUE`", False))
+        if actual in NUMERIC:
+            return Repair(f"compare to get a bool: `{text} <> 0`",
+                          _replace(e, f"{text} <> 0", f"Write `{text} <> 0`", False))
+        if actual == "string":
+            return Repair(f"compare to get a bool: `{text} <> \"\"`")
+    if expected in NUMERIC:
+        if isinstance(e, ast.StrLit) and _is_number_text(e.value):
+            return Repair(f"a num is written without quotes: `{e.value.strip()}`",
+                          _replace(e, e.value.strip(), f"Write `{e.value.strip()}`", True))
+        if isinstance(e, ast.BoolLit):
+            word = "1" if e.value else "0"
+            return Repair(f"a num is a number: write `{word}`", _replace(e, word, f"Write `{word}`", True))
+        if actual == "string":
+            return Repair(f"convert the text first: `ok := StrToVal({text}, nValue);` then use `nValue`")
+        if actual == "bool":
+            return Repair(f"a bool is not a number; to count it write `IF {text} THEN n := 1; ENDIF` or use a num")
+    if expected == "string":
+        if n is not None:
+            literal = f'"{_num_text(n)}"'
+            return Repair(f"a string is written in quotes: `{literal}`",
+                          _replace(e, literal, f"Write `{literal}`", True))
+        if actual in NUMERIC:
+            return Repair(f"convert with `NumToStr({text}, 0)` (0 decimals) or `ValToStr({text})`",
+                          _replace(e, f"NumToStr({text}, 0)", f"Write `NumToStr({text}, 0)`", False))
+        if actual == "bool":
+            return Repair(f"convert with `ValToStr({text})`",
+                          _replace(e, f"ValToStr({text})", f"Write `ValToStr({text})`", False))
+    if expected == "speeddata" and n is not None and n > 0:
+        v = min(SPEEDS, key=lambda s: (abs(s - n), s))
+        exact = v == n
+        word = f"v{v}"
+        why = "" if exact else f" (the predefined speed nearest {_num_text(n)} mm/s; or declare a speeddata)"
+        return Repair(f"a speed is speeddata: write `{word}`{why}", _replace(e, word, f"Write `{word}`", exact))
+    if expected == "zonedata" and n is not None and n >= 0:
+        z = min(ZONES, key=lambda s: (abs(s - n), s))
+        word = "fine" if n == 0 else f"z{z}"
+        why = "" if z == n else f" (the predefined zone nearest {_num_text(n)} mm)"
+        return Repair(f"a zone is zonedata: write `{word}`{why}" + (" for a stop point" if n == 0 else ""),
+                      _replace(e, word, f"Write `{word}`", z == n and n != 0))
+    return None
+
+
+def _is_number_text(s: str) -> bool:
+    try:
+        float(s.strip())
+    except ValueError:
+        return False
+    return bool(s.strip())
+
+
+def no_init_repair(decl: ast.DataDecl, source: str) -> Repair | None:
+    """``VAR clock c := 0;`` → delete `` := 0``: data of this type cannot have an initial value."""
+    if decl.init is None or decl.type.key not in NO_INIT:
+        return None
+    start = source.rfind(":=", decl.name.span.end, decl.init.span.start)
+    if start < 0:
+        return None
+    while start > 0 and source[start - 1] in " \t":
+        start -= 1
+    written = source[start:decl.init.span.end]
+    shown = " ".join(written.split())
+    fix = Fix(message=f"Remove `{shown}`", applicability="safe",
+              edits=(Edit(start=start, end=decl.init.span.end, content=""),))
+    return Repair(f"remove `{shown}`: {decl.type.text} data cannot be initialised (it starts at 0; use "
+                  f"`ClkReset {decl.name.text};` to set it)", fix)
+
+
+def repair_of(e: ast.Node, expected: Any, actual: Any, text: str) -> Repair | None:
+    """:func:`value_repair` for two :class:`~rapidlint.semantic.types.RType`."""
+    from rapidlint.semantic.types import value_key
+
+    return value_repair(e, expected.key, value_key(actual), text, expected_dims=expected.dims,
+                        actual_dims=actual.dims)
