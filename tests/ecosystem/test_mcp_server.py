@@ -67,7 +67,42 @@ def test_tool_list_with_schemas(root, golden):
     assert set(validate) == {"source", "path", "cell", "spec", "config", "file_name"}
     assert schemas["simulate_rapid"]["inputSchema"]["required"] == ["cell"]
     assert "diagnostics" in schemas["validate_rapid"]["outputSchema"]["properties"]
-    golden("mcp_tools.json", json.dumps({k: schemas[k] for k in sorted(schemas)}, indent=2) + "\n")
+    # The golden file pins what rapidlint decides (names, types, required fields, descriptions), not how a given
+    # MCP SDK serialises pydantic's schema: the SDK's 2.4 release stopped emitting titles, for instance.
+    schemas = {k: normalised_schema(schemas[k]) for k in sorted(schemas)}
+    golden("mcp_tools.json", json.dumps(schemas, indent=2, sort_keys=True) + "\n")
+
+
+# Keys of a JSON Schema whose values are maps of names to schemas, and keys whose values are schemas or lists of them.
+_SCHEMA_MAPS = ("properties", "$defs", "definitions", "patternProperties")
+_SCHEMA_VALUES = ("items", "additionalProperties", "anyOf", "oneOf", "allOf", "not", "prefixItems",
+                  "inputSchema", "outputSchema")
+
+
+def normalised_schema(node):
+    """``node`` without the presentation-only ``title`` of each schema (a property *named* title is kept)."""
+    if isinstance(node, list):
+        return [normalised_schema(item) for item in node]
+    if not isinstance(node, dict):
+        return node
+    out = {}
+    for key, value in node.items():
+        if key == "title" and isinstance(value, str):
+            continue
+        if key in _SCHEMA_MAPS and isinstance(value, dict):
+            out[key] = {name: normalised_schema(sub) for name, sub in value.items()}
+        elif key in _SCHEMA_VALUES:
+            out[key] = normalised_schema(value)
+        else:
+            out[key] = value
+    return out
+
+
+def test_schema_normalisation_keeps_a_property_named_title():
+    schema = {"title": "T", "type": "object", "properties": {"title": {"title": "Title", "type": "string"}},
+              "anyOf": [{"title": "A", "type": "null"}]}
+    assert normalised_schema(schema) == {"type": "object", "properties": {"title": {"type": "string"}},
+                                         "anyOf": [{"type": "null"}]}
 
 
 def test_validate_source(root, broken_pick, golden):
