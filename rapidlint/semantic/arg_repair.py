@@ -28,13 +28,8 @@ from dataclasses import dataclass
 from typing import Callable
 
 from rapidlint.diagnostics import Edit, Fix
-from rapidlint.semantic.arguments import ArgProblem, Binding, FormalParam, Signature, Slot
+from rapidlint.semantic.arguments import DEFAULTS, ArgProblem, Binding, FormalParam, Signature, Slot
 from rapidlint.syntax import ast
-
-# What a program most often means when it leaves out an argument of this type: the conservative value (a stop
-# point rather than a fly-by, the flange rather than a guessed tool).
-DEFAULTS = {"zonedata": "fine", "tooldata": "tool0", "wobjdata": "wobj0", "speeddata": "v100", "loaddata": "load0",
-            "num": "0", "dnum": "0", "bool": "FALSE", "string": '""', "stoppointdata": "inpos50"}
 
 # Names of other languages and APIs for RAPID's short optional arguments: word → parameter keys it means.
 SYNONYMS = {

@@ -25,6 +25,11 @@ from rapidlint.syntax import ast
 # Parameter modes that pass a reference: the argument must be data, not a value.
 REFERENCE_MODES = frozenset({"var", "pers", "inout", "ref"})
 
+# What a program most often means when it leaves out an argument of this type: the conservative value (a stop
+# point rather than a fly-by, the flange rather than a guessed tool), for hints and fixes.
+DEFAULTS = {"zonedata": "fine", "tooldata": "tool0", "wobjdata": "wobj0", "speeddata": "v100", "loaddata": "load0",
+            "num": "0", "dnum": "0", "bool": "FALSE", "string": '""', "stoppointdata": "inpos50"}
+
 
 @dataclass(frozen=True, slots=True)
 class FormalParam:
@@ -263,16 +268,19 @@ def bind(sig: Signature, args: list[ast.Argument], call_span: ast.Span, *, call_
             if not slot.optional:
                 out.problems.append(ArgProblem(
                     "backslash", f"`{param.name}` is a required parameter of {label}; it is written without `\\`",
-                    arg.span, hint=f"write the value as a plain argument in its place: {sig.text()}"))
+                    arg.span, hint=f"drop `\\{param.name}:=` and write the value as a plain argument in its place: "
+                                   f"{sig.text()}", arg=n))
             elif kind == "optional" and param.switch:
                 out.problems.append(ArgProblem(
                     "switch-value", f"`\\{param.name}` of {label} is a switch and takes no value", arg.span,
                     hint=f"write just `\\{param.name}` to turn it on, or leave it out to turn it off"))
             elif kind == "switch" and not param.switch:
+                example = DEFAULTS.get(param.types[0] if param.types else "", "…")
                 out.problems.append(ArgProblem(
                     "needs-value", f"`\\{param.name}` of {label} needs a value: `\\{param.name}:=…` "
                     f"({'|'.join(param.types)})", arg.span,
-                    hint=f"{param.render()} is an optional parameter with a value, not a switch"))
+                    hint=f"{param.render()} is an optional parameter with a value, not a switch: write "
+                         f"`\\{param.name}:={example}` with your {'|'.join(param.types)}", arg=n))
             repeated = _place(out, sig, slot, param, arg, used, label)
             if slot.index < position and not repeated:
                 out.problems.append(_order(sig, label, param, arg))
@@ -324,7 +332,7 @@ def _place(out: Binding, sig: Signature, slot: Slot, param: FormalParam, arg: as
             other = prev_param.name if prev_param is not None else "another argument"
             out.problems.append(ArgProblem(
                 "exclusive", f"`{param.name}` and `{other}` of {label} exclude each other", arg.span,
-                hint=f"give at most one of {slot.describe()}"))
+                hint=f"give at most one of {slot.describe()}: remove `\\{param.name}` or `\\{other}`"))
     else:
         used[slot.index] = (arg, param)
     out.params.append(param)
@@ -342,7 +350,7 @@ def _unknown(sig: Signature, label: str, name: str, arg: ast.Argument, n: int | 
     if close:
         hint = f"did you mean `{by_key[close[0]]}`? signature: {sig.text()}"
     elif optional:
-        hint = f"its optional parameters are {', '.join(optional)}"
+        hint = f"its optional parameters are {', '.join(f'`{o}`' for o in optional)}"
     else:
         hint = f"{label} has no optional parameters; signature: {sig.text()}"
     return ArgProblem("unknown", f"{label} has no parameter `{name}`", arg.span, hint=hint, arg=n)
@@ -358,4 +366,5 @@ def _abbreviates(short: str, long: str) -> bool:
 
 def _order(sig: Signature, label: str, param: FormalParam, arg: ast.Argument) -> ArgProblem:
     return ArgProblem("order", f"`\\{param.name}` is out of order in the call of {label}", arg.span,
-                      hint=f"arguments follow the declaration order: {sig.text()}")
+                      hint=f"arguments follow the declaration order: move `\\{param.name}` to its place in "
+                           f"{sig.text()}")

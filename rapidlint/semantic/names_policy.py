@@ -265,13 +265,14 @@ def _verdict(u: _Unknown, table: TaskSymbols, c: Completeness, suggest: "_Sugges
     if cat == "label":
         return NameFinding(UNDEFINED_NAME, ref, "error",
                            f"GOTO to undefined label `{text}`: routine {ref.routine.name.text} has no label {text}:",
-                           suggest.hint(ref, "label"))
+                           suggest.hint(ref, "label") or f"write the label `{text}:` on its own line where the jump "
+                           f"should land (labels are local to routine {ref.routine.name.text})")
     if cat == "local":
         s = u.detail[0]
         return NameFinding(
             LOCAL_ELSEWHERE, ref, "error",
             f"`{text}` is LOCAL to module {s.module.name.text} and cannot be used from module {ref.module.name.text}",
-            f"Remove LOCAL from the declaration at {s.where()} to make it task-global, or move this code into "
+            f"Remove `LOCAL` from the declaration at {s.where()} to make it task-global, or move this code into "
             f"module {s.module.name.text}.",
             tuple((f"LOCAL declaration of {s.name}", s.span, s.file) for s in u.detail if s.span is not None))
     if cat == "version":

@@ -32,9 +32,9 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Iterator
 
 from rapidlint.semantic import values
-from rapidlint.semantic.arg_repair import DEFAULTS, CallText, repair
+from rapidlint.semantic.arg_repair import CallText, repair
 from rapidlint.semantic.value_repair import no_init_repair, repair_of
-from rapidlint.semantic.arguments import (ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
+from rapidlint.semantic.arguments import (DEFAULTS, ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
                                           user_signature)
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
 from rapidlint.syntax import ast
@@ -50,8 +50,8 @@ SIGNAL_TYPES = frozenset({"signaldi", "signaldo", "signalgi", "signalgo", "signa
 # Records the arithmetic operators are defined for (rapid-syntax.md §7).
 VECTOR_TYPES = frozenset({"pos", "orient", "pose"})
 
-CTIME_HINT = ("CTime returns a string hh:mm:ss; use ClkRead/ClkStart for elapsed seconds, GetTime(\\Sec) "
-              "for a number")
+CTIME_HINT = ("CTime returns a string hh:mm:ss; for elapsed seconds use a clock (`ClkStart clk;` … "
+              "`ClkRead(clk)`), for the time of day as a number `GetTime(\\Sec)`")
 
 
 # ------------------------------------------------------------------------------------------------------ types
@@ -657,12 +657,13 @@ class _Checker:
                 what = "PERS" if d.storage == "PERS" else d.scope
                 self.issue("routine-data", d.span,
                            f"`{d.name.text}`: {what} data cannot be declared inside routine {r.name.text}",
-                           hint="routine data is VAR or CONST; declare persistents (and LOCAL/TASK data) at "
-                                "module level")
+                           hint=f"routine data is VAR or CONST: write `VAR {d.type.text} {d.name.text}` here, or "
+                                f"move the {what} declaration to module level")
             if first is not None and d.span.start > first:
                 self.issue("decl-order", d.span,
                            f"declaration of `{d.name.text}` after the first statement of {r.name.text}",
-                           hint="RAPID wants all routine data declared before the first statement: move it up")
+                           hint=f"RAPID wants all routine data declared before the first statement: move "
+                                f"`{_text(self.where.file, d)}` up, above `{_text(self.where.file, r.body[0])}`")
 
     def statements(self, body: list, depth: int) -> None:
         if depth > MAX_DEPTH:
@@ -696,7 +697,8 @@ class _Checker:
                 t = self.expr(e, NUM, 0)
                 if t.known and (value_key(t) not in NUMERIC or t.dims):
                     self.issue("for-bound", e.span, f"FOR {label} value is {t}, not a number",
-                               hint=_ctime_or(e, "FOR loop bounds and STEP are num expressions"))
+                               hint=_ctime_or(e, f"FOR loop bounds and STEP are num expressions, as in "
+                                                 f"`FOR i FROM 1 TO 10 DO`"))
             self.statements(s.body, depth + 1)
         elif isinstance(s, ast.Test):
             subject = self.expr(s.subject, None, 0)
@@ -722,13 +724,15 @@ class _Checker:
             elif self.where.handler != "ERROR":
                 self.issue("raise-outside", s.span, "RAISE without an error number outside an ERROR handler",
                            hint="a bare RAISE passes the current error on and exists only in an ERROR handler; "
-                                "elsewhere write RAISE with a number (1..90 or a booked errnum)")
+                                "elsewhere raise a number: `RAISE ERR_MYERR;` with `VAR errnum ERR_MYERR := -1;` "
+                                "and `BookErrNo ERR_MYERR;` (or a number 1..90)")
         elif isinstance(s, (ast.Retry, ast.TryNext)):
             if self.where.handler != "ERROR":
                 word = "RETRY" if isinstance(s, ast.Retry) else "TRYNEXT"
                 self.issue("handler-only", s.span, f"{word} outside an ERROR handler",
                            hint=f"{word} resumes after an error and is allowed only in a routine's ERROR handler "
-                                "(the controller reports ERR_RETRYNO/a load error otherwise)")
+                                f"(the controller reports ERR_RETRYNO/a load error otherwise): move `{word};` "
+                                "below `ERROR` at the end of the routine")
         elif isinstance(s, ast.Connect):
             self.reference_target(s.target, "CONNECT")
             self.expr(s.target, None, 0)
@@ -766,7 +770,8 @@ class _Checker:
                     self.issue("const-init", node.span,
                                f"the value of CONST `{d.name.text}` is not a constant expression: {why}",
                                hint="a CONST initialiser may use only literals, aggregates, operators and other "
-                                    "constants; declare it VAR (or PERS) and assign it in a routine instead")
+                                    f"constants; declare it `VAR {d.type.text} {d.name.text};` and assign it in a "
+                                    "routine instead")
         self.where.decl = None
 
     def decl_type(self, d: ast.DataDecl) -> RType:
@@ -820,7 +825,9 @@ class _Checker:
             text = _text(self.where.file, e)
             hint = f"RAPID does not treat numbers as truth values: compare explicitly, e.g. `{text} = 1`"
         else:
-            hint = "conditions must be bool expressions (comparisons, bool data, AND/OR/NOT)"
+            text = _text(self.where.file, e)
+            hint = (f"conditions must be bool expressions: compare, e.g. `{text} <> \"\"`" if value_key(t) == "string"
+                    else "conditions must be bool expressions: a comparison (`a = b`), bool data, AND/OR/NOT")
         self.issue("condition", e.span, f"{word} condition has type {t}, not bool", hint=hint)
 
     def reference_target(self, target: ast.Node, what: str) -> None:
@@ -834,19 +841,21 @@ class _Checker:
         name = base.name.text
         if sym.kind == "data" and sym.storage == "CONST":
             self.issue("readonly", target.span, f"{what} to CONST `{name}`",
-                       hint="a CONST cannot change; declare it VAR or PERS if the program must change it",
+                       hint=f"a CONST cannot change; declare it `VAR` (or `PERS`) instead of `CONST` if the program "
+                            "must change it",
                        related=_related_decl(sym))
         elif sym.kind == "builtin-data" and getattr(sym.node, "readonly", False):
-            hints = {"errno": "ERRNO is set by the controller when an error occurs; read it in the ERROR handler",
-                     "intno": "INTNO holds the number of the current interrupt; it is read-only",
-                     "c_motset": "change motion settings with VelSet, AccSet, ConfL, ConfJ, SingArea …",
-                     "c_progdisp": "change the program displacement with PDispOn/PDispSet/EOffsSet"}
+            hints = {"errno": "ERRNO is set by the controller when an error occurs; read it in the ERROR handler "
+                              "(`IF ERRNO = ERR_WAIT_MAXTIME THEN`); to raise an error write `RAISE ERR_…;`",
+                     "intno": "INTNO holds the number of the current interrupt; it is read-only (`IF INTNO = …`)",
+                     "c_motset": "change motion settings with `VelSet`, `AccSet`, `ConfL`, `ConfJ`, `SingArea` …",
+                     "c_progdisp": "change the program displacement with `PDispOn`/`PDispSet`/`EOffsSet`"}
             self.issue("readonly", target.span, f"{what} to read-only system data `{name}`",
                        hint=hints.get(sym.key, f"`{name}` is predefined read-only data ({sym.storage})"))
         elif sym.kind == "for":
             self.issue("readonly", target.span, f"{what} to FOR loop variable `{name}`",
-                       hint="the loop variable is read-only inside its loop; use a WHILE loop with your own VAR "
-                            "to change the counter")
+                       hint=f"the loop variable is read-only inside its loop; to change the counter use a "
+                            f"`WHILE` loop with your own `VAR num {name}2;`")
         elif sym.kind in ("data", "param", "signal") and (sym.type or "") in SIGNAL_TYPES and what == "assignment":
             setter = {"signaldo": "SetDO/Set/Reset", "signalao": "SetAO", "signalgo": "SetGO"}.get(sym.type or "")
             self.issue("readonly", target.span, f"assignment to signal `{name}`",
@@ -987,7 +996,7 @@ class _Checker:
             if _is_ctime(e.left) or _is_ctime(e.right):
                 self.issue("ctime", e.span, f"CTime() used as a number: {problem}", hint=CTIME_HINT)
             else:
-                self.issue("operator", e.span, problem, hint=_operator_hint(op, left, right))
+                self.issue("operator", e.span, problem, hint=_operator_hint(op, left, right, e, self.where.file))
         return result
 
     # ------------------------------------------------------------------------------------------- aggregates
@@ -1006,7 +1015,8 @@ class _Checker:
                 self.issue("aggregate", e.span,
                            f"array aggregate has {len(e.items)} element{'s' if len(e.items) != 1 else ''}; "
                            f"{expected} needs {size}",
-                           hint=f"give exactly {size} values, one per element")
+                           hint=f"give exactly {size} values, one per element: "
+                                f"`{_resized(self.where.file, e, size)}`")
             elem = expected.element()
             for item in e.items:
                 self._aggregate_item(item, elem, depth, None)
@@ -1027,7 +1037,8 @@ class _Checker:
             self.issue("aggregate", e.span,
                        f"{expected} aggregate has {len(e.items)} component{'s' if len(e.items) != 1 else ''}; "
                        f"a {expected} has {n}",
-                       hint=f"{expected} = {self.env.shape_text(expected)}")
+                       hint=f"{expected} = {self.env.shape_text(expected)}: write all {n}, e.g. "
+                            f"`{_RECORD_EXAMPLES.get(expected.key, '[' + ', '.join(c for c, _ in comps) + ']')}`")
             for i, item in enumerate(e.items):
                 self._aggregate_item(item, comps[i][1] if i < n else None, depth, None)
             return expected
@@ -1263,12 +1274,14 @@ class _Checker:
         if "robtarget" in keys and t.key == "jointtarget" and not t.dims:
             self.issue("target-mixup", arg.value.span,
                        f"{callee} moves to a robtarget, but `{_text(self.where.file, arg.value)}` is a jointtarget",
-                       hint="for a joint target use MoveAbsJ; to get a robtarget from it use CalcRobT(jt, tool)")
+                       hint=f"for a joint target use `MoveAbsJ {_text(self.where.file, arg.value)}, …`; to get a "
+                            "robtarget from it use `CalcRobT(jt, tool)`")
             return
         if "jointtarget" in keys and t.key == "robtarget" and not t.dims:
             self.issue("target-mixup", arg.value.span,
                        f"{callee} moves to a jointtarget, but `{_text(self.where.file, arg.value)}` is a robtarget",
-                       hint="for a robtarget use MoveJ or MoveL; to get joint angles use CalcJointT(p, tool)")
+                       hint=f"for a robtarget use `MoveJ {_text(self.where.file, arg.value)}, …` or MoveL; to get "
+                            "joint angles use `CalcJointT(p, tool)`")
             return
         message = f"argument {names} of {callee} must be {want}, not {t}"
         if len(expected) == 1:
@@ -1317,7 +1330,9 @@ class _Checker:
             need = "a VAR or PERS data object"
         self.issue("arg-reference", arg.value.span,
                    f"parameter {p.name} of {sig.name} is {mode}: {bad}",
-                   hint=f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it")
+                   hint=f"{sig.name} writes through {p.name}, so it needs {need}: declare one (`VAR "
+                        f"{p.types[0] if p.types and p.types[0] != 'anytype' else 'num'} n{p.name};`) and pass "
+                        f"`n{p.name}`")
 
     def reference_kind(self, e: ast.Node) -> str | None:
         """``var``/``pers``/``inout``/``const``/``for``/``readonly`` for data references, ``expr`` for values,
@@ -1517,20 +1532,31 @@ def _comparable(a: RType, b: RType) -> bool:
     return ak == bk or (ak in NUMERIC and bk in NUMERIC)
 
 
-def _operator_hint(op: str, left: RType, right: RType) -> str | None:
+def _operator_hint(op: str, left: RType, right: RType, e: ast.Binary | None = None,
+                   f: "ParsedFile | None" = None) -> str | None:
     lk, rk = value_key(left), value_key(right)
+    lt = _text(f, e.left) if e is not None and f is not None else "a"
+    rt = _text(f, e.right) if e is not None and f is not None else "b"
     if op == "+" and "string" in (lk, rk) and (lk in NUMERIC or rk in NUMERIC):
-        return "RAPID does not convert numbers to text implicitly: use NumToStr(value, decimals) or ValToStr(value)"
+        fixed = f"{lt} + NumToStr({rt}, 0)" if lk == "string" else f"NumToStr({lt}, 0) + {rt}"
+        return f"RAPID does not convert numbers to text implicitly: write `{fixed}` (or ValToStr)"
     if op == "+" and "string" in (lk, rk) and "bool" in (lk, rk):
-        return "convert the bool with ValToStr(value)"
+        fixed = f"{lt} + ValToStr({rt})" if lk == "string" else f"ValToStr({lt}) + {rt}"
+        return f"convert the bool: `{fixed}`"
     if op in ("<", "<=", ">", ">=") and lk == "string" and rk == "string":
-        return "order strings with StrOrder(a, b, STR_UPPER)"
+        return f"order strings with `StrOrder({lt}, {rt}, STR_UPPER)`"
     if op in ("AND", "OR", "XOR") and (lk in NUMERIC or rk in NUMERIC):
         return "compare numbers (and signal values) explicitly: `di1 = 1 AND di2 = 1`"
     if op in ("=", "<>") and {lk, rk} == {"bool", "num"}:
-        return "a bool is TRUE or FALSE, not 1/0; a signal's value is a number: compare it with 1 or 0"
+        side = None if e is None else e.right if lk == "bool" else e.left
+        value = side.value if isinstance(side, ast.NumLit) else None
+        word = {1: "TRUE", 0: "FALSE"}.get(value) if value is not None else None
+        if word is not None:
+            fixed = f"{lt} {op} {word}" if lk == "bool" else f"{word} {op} {rt}"
+            return f"a bool is TRUE or FALSE, not 1/0: write `{fixed}`"
+        return "a bool is TRUE or FALSE, not 1/0; a signal's value is a number: compare it with `1` or `0`"
     if op in ("+", "-") and lk == "robtarget":
-        return "offset a robtarget with Offs(p, dx, dy, dz) or RelTool(p, dx, dy, dz), or change p.trans"
+        return f"offset a robtarget with `Offs({lt}, dx, dy, dz)` or `RelTool({lt}, dx, dy, dz)`, or change `{lt}.trans`"
     return None
 
 
@@ -1551,6 +1577,27 @@ def _base_name(target: ast.Node) -> ast.NameRef | None:
     while isinstance(target, (ast.Index, ast.Component)):
         target = target.base
     return target if isinstance(target, ast.NameRef) else None
+
+
+# A valid value of the records generated code gets wrong most, for hints.
+_RECORD_EXAMPLES = {
+    "robtarget": "[[x,y,z],[1,0,0,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
+    "jointtarget": "[[0,0,0,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
+    "tooldata": "[TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]]",
+    "wobjdata": "[FALSE,TRUE,\"\",[[0,0,0],[1,0,0,0]],[[0,0,0],[1,0,0,0]]]",
+    "loaddata": "[1,[0,0,50],[1,0,0,0],0,0,0]",
+    "pose": "[[0,0,0],[1,0,0,0]]",
+    "speeddata": "[100,500,5000,1000]",
+    "zonedata": "[FALSE,10,15,15,1.5,15,1.5]",
+}
+
+
+def _resized(f: "ParsedFile", e: ast.Aggregate, size: int) -> str:
+    """The array aggregate ``e`` cut or padded (with the last element, else 0) to ``size`` elements."""
+    items = [" ".join(f.span_text(i.span).split()) for i in e.items][:size]
+    fill = items[-1] if items else "0"
+    items += [fill] * (size - len(items))
+    return "[" + ", ".join(items) + "]"
 
 
 def _text(f: "ParsedFile", node: ast.Node) -> str:

@@ -153,8 +153,8 @@ def test_aggregate_messages_describe_the_shape():
 def test_ctime_hint_names_the_rapid_way():
     _, types, f = _checked(ISSUES)
     hints = {i.hint for i in types.issues_in(f, "ctime")}
-    assert hints == {"CTime returns a string hh:mm:ss; use ClkRead/ClkStart for elapsed seconds, GetTime(\\Sec) "
-                     "for a number"}
+    assert hints == {"CTime returns a string hh:mm:ss; for elapsed seconds use a clock (`ClkStart clk;` … "
+                     "`ClkRead(clk)`), for the time of day as a number `GetTime(\\Sec)`"}
 
 
 def test_unknown_names_and_types_never_give_type_errors():

@@ -59,5 +59,6 @@ def _duplicates(scope, where):
             yield Violation(
                 f"`{sym.name}` is declared twice in {where}: this {_KIND_WORDS.get(sym.kind, sym.kind)} and the "
                 f"{_KIND_WORDS.get(first.kind, first.kind)} `{first.name}` on line {line}",
-                sym.span, hint="RAPID names ignore case; rename or delete one of the declarations",
+                sym.span, hint=f"RAPID names ignore case; rename or delete one of the declarations, e.g. rename "
+                               f"this one `{sym.name}2`",
                 related=((f"first declaration of {first.name}", first.span, first.file),))

@@ -118,8 +118,8 @@ def _severity(task):
 
 
 def _hint(task, severity):
-    text = ("two global declarations of one name in a task stop it from loading: rename one, make it LOCAL, or "
-            "move the modules into separate tasks")
+    text = ("two global declarations of one name in a task stop it from loading: rename one, make it `LOCAL` "
+            "(write `LOCAL` before its declaration), or move the modules into separate tasks")
     if severity is Severity.warning:
         text += (f"; rapidlint grouped these files into task {task.name} from the directory layout — if the "
                  "controller never loads them together, define the tasks in the configuration "

@@ -55,8 +55,8 @@ class BuiltinGlobalRedeclared(Rule):
                         f"global `{sym.name}` duplicates the {datum.storage.upper()} {datum.type} {datum.name} of "
                         f"system module {home}: two global objects with one name make the task ambiguous",
                         sym.span, severity=None if base else Severity.warning,
-                        hint=f"use a name of your own (e.g. PERS {datum.type} my{datum.name[0].upper()}"
-                             f"{datum.name[1:]} := …;), or declare it LOCAL if this module must hide {datum.name}"
+                        hint=f"use a name of your own (e.g. `PERS {datum.type} my{datum.name[0].upper()}"
+                             f"{datum.name[1:]} := …;`), or declare it `LOCAL` if this module must hide {datum.name}"
                              + ("" if base else f"; this only clashes when module {home} is loaded"))
 
 

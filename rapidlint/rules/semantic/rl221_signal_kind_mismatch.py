@@ -91,11 +91,11 @@ def _hint(callee_name: str, wanted, kind) -> str:
     key = callee_name.lower()
     if key in _WRITERS and kind in INPUT_KINDS:
         return (f"an input is set by the process, not by the program; to wait for it use "
-                f"{_FAMILIES[1][kind]}, to read it use the signal in an expression or {_FAMILIES[2][kind]}")
+                f"`{_FAMILIES[1][kind]}`, to read it use the signal in an expression or `{_FAMILIES[2][kind]}`")
     for family in _FAMILIES:
         members = {v.lower() for v in family.values() if v}
         if key in members or (family is _FAMILIES[0] and key in _WRITERS):
             fitting = family.get(kind)
             if fitting:
-                return f"for a {KIND_WORDS[kind]} use {fitting}"
+                return f"for a {KIND_WORDS[kind]} use `{fitting}`"
     return f"pass a {_kinds(wanted)}"

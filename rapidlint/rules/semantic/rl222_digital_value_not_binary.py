@@ -63,7 +63,8 @@ class DigitalValueNotBinary(Rule):
                     + (f" (= {value:g})" if shown.strip() != f"{value:g}" else "")
                     + f"; a digital signal is {' or '.join(f'{v:g}' for v in allowed)}",
                     arg.value.span,
-                    hint="write 1 (on) or 0 (off); for a level use an analog (SetAO) or group (SetGO) signal")
+                    hint="write `1` (on) or `0` (off); for a level use an analog (`SetAO`) or group (`SetGO`) "
+                         "signal")
 
 
 def _constant(expr, table, io):

@@ -48,7 +48,9 @@ class ToolMassNotPositive(Rule):
                 name = f"tooldata `{site.decl.name.text}`" if site.decl is not None else "this tooldata"
                 yield Violation(f"{name} has load mass {format_num(mass)} kg", items[2].items[0].span,
                                 hint="a tool's mass must be > 0 kg, or motion stops with event 41438 (Undefined "
-                                     "load): enter the mass and centre of gravity, or run LoadIdentify")
+                                     "load): enter the mass and centre of gravity, e.g. "
+                                     "`[1,[0,0,50],[1,0,0,0],0,0,0]` for 1 kg at 50 mm along the tool's z, or run "
+                                     "`LoadIdentify`")
         for site in types.aggregates_of(ctx.file, "loaddata"):
             if id(site.node) in inside_tools or not site.node.items:
                 continue
@@ -58,4 +60,4 @@ class ToolMassNotPositive(Rule):
                 yield Violation(f"{name} has mass {format_num(mass)} kg", site.node.items[0].span,
                                 severity=Severity.warning,
                                 hint="a load used with GripLoad or \\TLoad needs mass > 0 kg (event 41438 "
-                                     "Undefined load); use load0 for no payload")
+                                     "Undefined load); use `load0` for no payload")

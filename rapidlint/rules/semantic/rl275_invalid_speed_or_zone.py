@@ -48,11 +48,12 @@ class InvalidSpeedOrZone(Rule):
                 if v is not None and v < 0:
                     yield Violation(f"speeddata {name} is {format_num(v)}: speeds cannot be negative", item.span,
                                     hint="speeddata is [TCP mm/s, orientation deg/s, linear ext. axes mm/s, "
-                                         "rotating ext. axes deg/s], e.g. v100 = [100,500,5000,1000]")
+                                         "rotating ext. axes deg/s] and every one is ≥ 0, e.g. "
+                                         "`[100,500,5000,1000]` (= v100)")
             if len(nums) == 4 and nums[0] == 0 and nums[1] == 0 and id(site.node) not in placeholders:
                 yield Violation("speeddata with TCP and orientation speed 0: the robot cannot move",
                                 site.node.span, severity=Severity.warning,
-                                hint="give a TCP speed in mm/s (v100 = [100,500,5000,1000])")
+                                hint="give a TCP speed in mm/s, e.g. `[100,500,5000,1000]` (= v100)")
         for site in types.aggregates_of(ctx.file, "zonedata"):
             for name, item in zip(_ZONE[1:], site.node.items[1:]):
                 v = literal_number(item)
@@ -60,4 +61,4 @@ class InvalidSpeedOrZone(Rule):
                     yield Violation(f"zonedata {name} is {format_num(v)}: zone sizes cannot be negative",
                                     item.span,
                                     hint="zone sizes are mm (TCP, external axes) and degrees (orientation), "
-                                         "e.g. z10 = [FALSE,10,15,15,1.5,15,1.5]; use fine for a stop point")
+                                         "e.g. `[FALSE,10,15,15,1.5,15,1.5]` (= z10); use `fine` for a stop point")
