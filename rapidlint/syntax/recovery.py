@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from rapidlint.source import SourceFile
 from rapidlint.syntax import ast
 from rapidlint.syntax import problems as P
+from rapidlint.syntax.repairs import for_in_repair
 from rapidlint.syntax.ast import Span
 from rapidlint.syntax.lalr import Driver, ParseFailure
 from rapidlint.syntax.lexer import Tok
@@ -330,7 +331,7 @@ class _Recovery:
                 opener = self.open_block(tokens, len(tokens), closer)
                 where = opener.start_pos if opener else (last.end_pos if last else 0)
                 self.report(P.UNCLOSED_BLOCK, f"{closer[3:]} block has no {closer}", where,
-                            opener.end_pos if opener else where, f"add {closer} where the block ends")
+                            opener.end_pos if opener else where, f"add `{closer}` where the block ends")
                 try:
                     driver.feed(Tok(closer, closer, last.end_pos if last else 0, last.end_pos if last else 0))
                 except ParseFailure:
@@ -404,7 +405,8 @@ class _Recovery:
 
         if tok.type == "BADCHAR":
             note(P.BAD_CHARACTER, f"unexpected character `{tok.value}`", tok.start_pos, tok.end_pos,
-                 "this character has no meaning in RAPID outside strings and comments")
+                 f"this character has no meaning in RAPID outside strings and comments: delete `{tok.value}`",
+                 (tok.start_pos, tok.end_pos, ""), f"Delete `{tok.value}`")
             self.lost += 1
             # Whatever else goes wrong in this statement follows from the bad character.
             j = i
@@ -450,7 +452,7 @@ class _Recovery:
             else:
                 opener = self.open_block(tokens, i, cand)
                 where = opener or tok
-                hint = f"add {cand} where the {cand[3:]} block ends"
+                hint = f"add `{cand}` where the {cand[3:]} block ends"
                 repair = title = None
                 if opener is not None and opener.type == "IF":
                     k = tokens.index(opener)
@@ -478,7 +480,7 @@ class _Recovery:
             opener = tok.type[3:]
             self.lost += 1
             note(P.UNMATCHED_END, f"{tok.value} without an open {opener}", tok.start_pos, tok.end_pos,
-                 f"remove it, or add the {opener} it should close")
+                 f"remove `{tok.value}`, or add the {opener} it should close")
             return i + 1, driver, quiet_until
 
         # `x = 1;` — an assignment written with `=`
@@ -496,14 +498,22 @@ class _Recovery:
             msg = f"unexpected {describe(tok)}"
         else:
             msg = f"unexpected {describe(tok)}" + (f"; expected {what}" if what else "")
-        hint = None
-        if tok.type == "NAME" and tok.value.upper() in ("ELSE_IF", "ELIF", "ELSIF"):
-            hint = "RAPID writes ELSEIF as one word"
+        hint = repair = title = None
+        head_tok = tokens[checkpoint[1]] if checkpoint[1] < len(tokens) else tok
+        spelt = next((x for x in (tok, head_tok) if x.type == "NAME" and x.value.upper() in ("ELSE_IF", "ELIF", "ELSIF")),
+                     None)
+        if spelt is not None:
+            hint = "RAPID writes ELSEIF as one word: `ELSEIF`"
+            repair, title = (spelt.start_pos, spelt.end_pos, "ELSEIF"), f"Replace `{spelt.value}` with `ELSEIF`"
         elif tok.type == "NAME" and tok.value.upper() in ("END", "END_IF", "ENDPROCEDURE"):
-            hint = "RAPID closes blocks with ENDIF, ENDFOR, ENDWHILE, ENDTEST, ENDPROC, ENDFUNC, ENDTRAP"
+            hint = "RAPID closes blocks with `ENDIF`, `ENDFOR`, `ENDWHILE`, `ENDTEST`, `ENDPROC`, `ENDFUNC`, `ENDTRAP`"
         elif tok.type == "LBRACE" or tok.type == "RBRACE":
-            hint = "RAPID blocks are not written with braces: use IF … THEN … ENDIF, WHILE … DO … ENDWHILE"
-        note(P.UNEXPECTED_TOKEN, msg, tok.start_pos, tok.end_pos, hint)
+            hint = ("RAPID blocks are not written with braces: use `IF … THEN … ENDIF`, `WHILE … DO … ENDWHILE` "
+                    f"and delete the `{tok.value}`")
+            repair, title = (tok.start_pos, tok.end_pos, ""), f"Delete `{tok.value}`"
+        elif i >= 2 and tokens[i - 2].type == "FOR" and tokens[i - 1].type == "NAME" and tok.value.upper() == "IN":
+            hint, repair, title = for_in_repair(tokens, i, self.source.text)
+        note(P.UNEXPECTED_TOKEN, msg, tok.start_pos, tok.end_pos, hint, repair, title)
         return self.panic(tokens, i, checkpoint)
 
     @staticmethod

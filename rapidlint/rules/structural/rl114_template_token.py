@@ -63,12 +63,12 @@ class TemplateToken(Rule):
         for m in _TEMPLATE.finditer(text) if templates else ():
             if not in_comment(m.start()):
                 yield Violation(f"template token `{m.group()}` left in the code", Span(m.start(), m.end(), index),
-                                hint="replace it with the real value")
+                                hint=f"replace `{m.group()}` with the real value")
         for m in _ELLIPSIS_LINE.finditer(text) if ellipses else ():
             start = m.start(1)
             if not in_comment(start):
                 yield Violation("`...` stands for code that was left out", Span(start, m.end(1), index),
-                                hint="write the missing statements")
+                                hint="write the missing statements in place of `...`")
         for start, end, comment in comments if todos else ():
             t = _TODO.search(comment)
             if t:

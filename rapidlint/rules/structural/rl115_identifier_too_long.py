@@ -38,4 +38,5 @@ class IdentifierTooLong(Rule):
             if len(node.text) > MAX_IDENTIFIER and node.span.start not in seen:
                 seen.add(node.span.start)
                 yield Violation(f"`{node.text}` has {len(node.text)} characters; RAPID allows {MAX_IDENTIFIER}",
-                                node.span, hint=f"shorten it by {len(node.text) - MAX_IDENTIFIER} characters")
+                                node.span, hint=f"shorten it by {len(node.text) - MAX_IDENTIFIER} characters, e.g. "
+                                                f"`{node.text[:MAX_IDENTIFIER]}` (everywhere it is used)")

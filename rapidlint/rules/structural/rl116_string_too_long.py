@@ -36,4 +36,6 @@ class StringTooLong(Rule):
         for node in ctx.file.program.nodes(ast.StrLit):
             if len(node.value) > MAX_STRING:
                 yield Violation(f"string of {len(node.value)} characters; RAPID strings hold {MAX_STRING}",
-                                node.span, hint=f"shorten it by {len(node.value) - MAX_STRING} characters or split it")
+                                node.span, hint=f"shorten it by {len(node.value) - MAX_STRING} characters or split it: "
+                                                f"`TPWrite \"{node.value[:20]}…\";` twice, or join parts with `+` "
+                                                f"into a string variable")

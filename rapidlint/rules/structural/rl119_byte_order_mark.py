@@ -38,4 +38,4 @@ class ByteOrderMark(Rule):
                             hint="RobotWare 7 reads .modx as UTF-8; the BOM is not needed")
         else:
             yield Violation("file starts with a UTF-8 byte-order mark; RobotWare reads this file as Latin-1",
-                            None, hint="save the file without BOM")
+                            None, hint="save the file without BOM (the 3 bytes `EF BB BF` before `MODULE`), in Latin-1")

@@ -41,7 +41,8 @@ class ModuleAttributes(Rule):
                 key = attr.key
                 if key not in ATTRIBUTE_ORDER:
                     yield Violation(f"`{attr.text}` is not a module attribute", attr.span, severity=Severity.error,
-                                    hint="module attributes are SYSMODULE, NOVIEW, NOSTEPIN, VIEWONLY, READONLY")
+                                    hint=f"remove `{attr.text}`: module attributes are `SYSMODULE`, `NOVIEW`, "
+                                         "`NOSTEPIN`, `VIEWONLY`, `READONLY`")
                     continue
                 if key in seen:
                     yield Violation(f"module attribute {attr.text.upper()} is given twice", attr.span,

@@ -44,12 +44,14 @@ class HandlerPlacement(Rule):
                 head = type(h.span)(h.span.start, h.span.start + len(h.kind), h.span.index)
                 if h.kind == "BACKWARD" and routine.kind != "PROC":
                     yield Violation(f"a {routine.kind} cannot have a BACKWARD handler", head,
-                                    hint="BACKWARD handlers exist only in PROC routines")
+                                    hint=f"BACKWARD handlers exist only in PROC routines: remove the `BACKWARD` "
+                                         f"part, or make {routine.name.text} a `PROC`")
                 if h.kind in seen:
                     yield Violation(f"second {h.kind} handler in {routine.name.text}", head,
                                     hint=f"a routine has at most one {h.kind} handler: merge them")
                 elif _ORDER.index(h.kind) < last:
                     yield Violation(f"{h.kind} handler after {_ORDER[last]}", head,
-                                    hint="handlers come in the order BACKWARD, ERROR, UNDO")
+                                    hint=f"handlers come in the order `BACKWARD`, `ERROR`, `UNDO`: move `{h.kind}` "
+                                         f"before `{_ORDER[last]}`")
                 seen.add(h.kind)
                 last = max(last, _ORDER.index(h.kind))
