@@ -69,8 +69,10 @@ class TargetOutOfReach(ExecutionRule):
                 s, rmax, rmin, radial = _wrist_offset(trace.robot, worst.tool0_base)
                 if s > rmax:
                     hint = (f"move the target at least {mm(d)} closer to the robot (its flange would be "
-                            f"{mm(radial)} from axis 1), or check {frames}")
+                            f"{mm(radial)} from axis 1; e.g. an `Offs({worst.target_text or 'p'}, dx, dy, dz)` "
+                            f"towards the base), or check {frames}")
                 else:
                     hint = (f"move the target at least {mm(d)} away from the robot's base (it is too close to "
-                            f"axes 1 and 2), or check {frames}")
+                            f"axes 1 and 2; e.g. an `Offs({worst.target_text or 'p'}, dx, dy, dz)` outwards), or "
+                            f"check {frames}")
             yield Violation(msg, worst.source.span, hint=hint, related=related_calls(worst.source))

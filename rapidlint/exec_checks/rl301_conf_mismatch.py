@@ -76,7 +76,7 @@ class ConfMismatch(ExecutionRule):
     def _hint(seg, check_name):
         cands = [c for c in seg.candidates if c.in_limits]
         if not cands:
-            return f"turn the configuration check off for this move ({check_name} \\Off)"
+            return f"turn the configuration check off for this move (`{check_name} \\Off;` before it)"
         ref = seg.start_joints or cands[0].joints
         cands.sort(key=lambda c: _distance(c.joints, ref))
         seen: list = []
@@ -87,8 +87,8 @@ class ConfMismatch(ExecutionRule):
                 break
         best = seen[0]
         others = ", ".join(conf_text(c.conf) for c in seen[1:])
-        text = (f"confdata {conf_text(best.conf)} works (axes {joints_text(best.joints)}, the nearest to the start "
-                f"of the move)")
+        text = (f"confdata `{conf_text(best.conf)}` works (axes {joints_text(best.joints)}, the nearest to the start "
+                f"of the move): write it as the robconf of {seg.target_text or 'the target'}")
         if others:
             text += f"; also {others}"
-        return text + f"; or turn the check off for this move ({check_name} \\Off)"
+        return text + f"; or turn the check off for this move (`{check_name} \\Off;`)"

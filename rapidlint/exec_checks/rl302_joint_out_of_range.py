@@ -111,11 +111,13 @@ class JointOutOfRange(ExecutionRule):
         if not cands:
             axis = axes[0]
             return (f"no joint solution of this TCP pose is within range; change the target's orientation (or "
-                    f"position) so that axis {axis} stays inside its limits")
+                    f"position) so that axis {axis} stays inside its limits (e.g. turn it with "
+                    f"`RelTool({seg.target_text or 'p'}, 0, 0, 0 \\Rz:=…)`)")
         ref = seg.start_joints or cands[0][0]
         joints, conf = min(cands, key=lambda c: sum((x - y) ** 2 for x, y in zip(c[0], ref)))
         if seg.instruction == "MoveAbsJ":
             return (f"the same TCP pose is within range with axes {joints_text(joints)} (confdata "
-                    f"{conf_text(conf)}): use that jointtarget, or MoveJ to a robtarget with that confdata")
+                    f"{conf_text(conf)}): use that jointtarget, `[{joints_text(joints).strip('[]')}]`, or MoveJ to a "
+                    "robtarget with that confdata")
         return (f"another solution is within range: confdata {conf_text(conf)} (axes "
                 f"{joints_text(joints)}); program it, or turn the configuration check off for this move")

@@ -70,6 +70,7 @@ class LinearConfChange(ExecutionRule):
             detail = f": axis {jump[0]} jumps by {deg(jump[1])}" if jump else ""
             msg = (f"`{instruction_label(seg)}`: the {kind} path needs a configuration change at "
                    f"{seg.path_failure.s:.0%} of the path{detail}{times(len(group))}")
-            hint = ("make this move a MoveJ, or split it with an intermediate point reached by MoveJ where the "
+            hint = (f"make this move a MoveJ (`{instruction_label(seg).replace('MoveL', 'MoveJ', 1)}`), or split it with an "
+                    "intermediate point reached by MoveJ where the "
                     "configuration changes")
             yield Violation(msg, seg.source.span, hint=hint, related=related_calls(seg.source))

@@ -25,7 +25,8 @@ def circle_problem(p0, p1, p2, min_distance: float, min_angle: float) -> tuple[s
     for a, b, d in pairs:
         if d < min_distance:
             return (f"{a} is {mm(d)} from {b}: the circle is undefined",
-                    "place the circle point about halfway along the intended arc, well apart from its ends")
+                    "place the circle point about halfway along the intended arc, well apart from its ends (e.g. "
+                    "`Offs(start, dx/2, r, 0)`)")
     v1 = [p1[i] - p0[i] for i in range(3)]
     v2 = [p2[i] - p0[i] for i in range(3)]
     cos = sum(a * b for a, b in zip(v1, v2)) / (d01 * d02)
@@ -40,7 +41,8 @@ def circle_problem(p0, p1, p2, min_distance: float, min_angle: float) -> tuple[s
         r_text = "infinite" if math.isinf(radius) else mm(radius)
         return (f"start, circle point and end point are collinear: the circle point is {mm(height)} off the line "
                 f"from the start to the end ({deg(off)} seen from the start; circle radius {r_text})",
-                "use MoveL for a straight path, or move the circle point off the line onto the intended arc")
+                "use `MoveL` to the end point for a straight path, or move the circle point off the line onto the "
+                "intended arc (e.g. `Offs(circle_point, 0, r, 0)` for a half circle of radius r)")
     return None
 
 

@@ -78,7 +78,8 @@ class PartUnsupported(ExecutionRule):
                 c = supported_centroid(st)
                 if c is not None:
                     dx, dy = c[0] - x, c[1] - y
-                    hint = (f"move the release point {mm(math.hypot(dx, dy))} towards its supports (world "
+                    hint = (f"move the release point {mm(math.hypot(dx, dy))} towards its supports "
+                            f"(`Offs(…, {num(dx)}, {num(dy)}, 0)` if the work object is not rotated; world "
                             f"[{num(dx)}, {num(dy)}] mm), or check the layer offsets of the pattern")
                 else:
                     hint = "check the layer offsets of the pattern"

@@ -52,20 +52,22 @@ class GripNothing(ExecutionRule):
                    f"({mm(tol.grip_distance)}) of the TCP")
             if g.nearest is None:
                 msg += "; no part is in the cell at that moment"
-                hint = ("trigger the part source and wait for its sensor (e.g. WaitDI on the part-present input) "
-                        "before gripping")
+                hint = ("trigger the part source and wait for its sensor (e.g. `WaitDI diPartPresent, 1;` on the "
+                        "part-present input) before gripping")
             elif g.vertical_gap_mm is not None and g.vertical_gap_mm > 0:
                 msg += f"; the nearest part, {g.nearest.display}, is {mm(g.vertical_gap_mm)} below the TCP"
                 hint = (f"lower the pick point by {mm(g.vertical_gap_mm)} to the top of {g.nearest.display} "
-                        f"(at z {num(g.nearest.top_z())} in world)")
+                        f"(at z {num(g.nearest.top_z())} in world): e.g. `Offs(…, 0, 0, -{num(g.vertical_gap_mm)})` "
+                        "in a work object whose z points up")
             elif g.vertical_gap_mm is not None:
                 msg += f"; the TCP is {mm(-g.vertical_gap_mm)} inside {g.nearest.display}"
-                hint = f"raise the pick point by {mm(-g.vertical_gap_mm)} to the top of {g.nearest.display}"
+                hint = (f"raise the pick point by {mm(-g.vertical_gap_mm)} to the top of {g.nearest.display}: e.g. "
+                        f"`Offs(…, 0, 0, {num(-g.vertical_gap_mm)})` in a work object whose z points up")
             else:
                 (x, y, _), _ = g.nearest.pose
                 msg += f"; the nearest part, {g.nearest.display}, is {mm(g.horizontal_mm)} to the side"
                 hint = (f"move the pick point over {g.nearest.display} (its top centre is at "
-                        f"{vec((x, y, g.nearest.top_z()))} in world)")
+                        f"`{vec((x, y, g.nearest.top_z()))}` in world)")
             if len(group) > 1:
                 msg += f" ({len(group)} grips)"
             related = list(related_calls(ev.source))

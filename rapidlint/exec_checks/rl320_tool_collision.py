@@ -13,7 +13,8 @@ def collision_message(c, what: str) -> str:
 def obstacle_hint(c) -> str:
     top = c.obstacle.top_z()
     return (f"keep the path clear of {c.obstacle.display} (its top is at z {num(top)} in world): add an "
-            f"intermediate point above it, or raise the approach by at least {mm(c.depth_mm)}")
+            f"intermediate point above it (e.g. `MoveL Offs(…, 0, 0, {num(c.depth_mm + 50)}), …;` before this move), "
+            f"or raise the approach by at least {mm(c.depth_mm)}")
 
 
 class ToolCollision(ExecutionRule):

@@ -92,7 +92,8 @@ class EndlessLoop(SimulationRule):
             message = f"busy endless {kind}: {detail}"
             if not trace.termination_message.startswith("busy loop"):
                 message += "; it never moves the robot or waits"
-            hint = "make the loop condition become FALSE (update what it tests) or leave the loop with an exit"
+            hint = ("make the loop condition become FALSE (update what it tests) or leave the loop with an exit; "
+                    "if it polls, give it time: `WaitTime 0.1;` in the loop")
         else:
             message = f"endless {kind}? {detail} (the simulation's statement budget)"
             hint = ("if this is the production cycle, nothing is wrong; otherwise make the loop's exit condition "

@@ -46,5 +46,6 @@ class DivisionByZero(SimulationRule):
                 f"division by zero at run time (ERR_DIVZERO, {err.time:.1f} s into the run): {_why(err.message)}, "
                 "so the controller stops the program",
                 err.source.span, related=call_sites(err.source),
-                hint="check the divisor before dividing, or handle ERR_DIVZERO in an ERROR handler",
+                hint="check the divisor before dividing (`IF d <> 0 THEN … ENDIF`), or handle ERR_DIVZERO in an "
+                     "ERROR handler (`ERROR IF ERRNO = ERR_DIVZERO THEN … TRYNEXT; ENDIF`)",
             )

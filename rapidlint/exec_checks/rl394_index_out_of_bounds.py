@@ -41,5 +41,6 @@ class IndexOutOfBounds(SimulationRule):
             yield Violation(
                 f"out of bounds at run time (ERR_OUTOFBND): {err.message}; the controller stops the program",
                 err.source.span, related=call_sites(err.source),
-                hint="keep the index within 1..Dim(array, dimension); check the loop bounds",
+                hint="keep the index within 1..Dim(array, dimension); check the loop bounds "
+                     "(`FOR i FROM 1 TO Dim(a, 1) DO`)",
             )

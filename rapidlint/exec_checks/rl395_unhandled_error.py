@@ -48,5 +48,6 @@ class UnhandledError(SimulationRule):
             yield Violation(
                 f"{err.name} raised at run time and not handled ({err.message}); the controller stops the program",
                 err.source.span, related=call_sites(err.source),
-                hint=f"add an ERROR handler for {err.name} in {err.source.routine or 'the routine'} or a caller",
+                hint=f"add an ERROR handler for {err.name} in {err.source.routine or 'the routine'} or a caller: "
+                     f"`ERROR IF ERRNO = {err.name} THEN … ENDIF` before its END keyword",
             )

@@ -44,5 +44,6 @@ class FunctionWithoutReturn(SimulationRule):
                 f"function {err.source.routine or ''} ended without RETURN at run time (ERR_FNCNORET); the "
                 "controller stops the program".replace("function  ", "function "),
                 err.source.span, related=call_sites(err.source),
-                hint="end every path of the function with RETURN (add the missing ELSE or DEFAULT case)",
+                hint="end every path of the function with RETURN (add the missing `ELSE` or `DEFAULT:` case with "
+                     "a `RETURN value;`)",
             )

@@ -71,7 +71,7 @@ class WaitNeverSatisfied(SimulationRule):
                     f"({trace.sim_time_s:.1f} s into the run)",
                     src.span, related=call_sites(src),
                     hint="wait on the signal and value the cell produces (or start the feeder first), or add "
-                         "\\MaxTime with an ERROR handler",
+                         "`\\MaxTime:=10` with an ERROR handler for `ERR_WAIT_MAXTIME`",
                 )
         for err in self.unhandled(trace, frozenset({"ERR_WAIT_MAXTIME"})):
             if err.source.span is None:
@@ -83,5 +83,6 @@ class WaitNeverSatisfied(SimulationRule):
                 f"the wait times out (ERR_WAIT_MAXTIME, {err.message}) and no ERROR handler takes it: "
                 f"{_why(cell, signal)}",
                 err.source.span, related=call_sites(err.source),
-                hint="handle ERR_WAIT_MAXTIME in an ERROR handler, or wait on the signal the cell produces",
+                hint="handle it in an ERROR handler (`ERROR IF ERRNO = ERR_WAIT_MAXTIME THEN … ENDIF`), or wait on "
+                     "the signal the cell produces",
             )

@@ -513,6 +513,9 @@ class _Recovery:
             repair, title = (tok.start_pos, tok.end_pos, ""), f"Delete `{tok.value}`"
         elif i >= 2 and tokens[i - 2].type == "FOR" and tokens[i - 1].type == "NAME" and tok.value.upper() == "IN":
             hint, repair, title = for_in_repair(tokens, i, self.source.text)
+        elif tok.type == "SEMICOLON" and what and "expression" in what and checkpoint[1] < i:
+            written = " ".join(self.source.text[tokens[checkpoint[1]].start_pos:tok.start_pos].split())
+            hint = f"a value is missing before `;`: write `{written} <value>;`"
         note(P.UNEXPECTED_TOKEN, msg, tok.start_pos, tok.end_pos, hint, repair, title)
         return self.panic(tokens, i, checkpoint)
 
