@@ -459,6 +459,7 @@ class _Recovery:
                     pair = next(((a, b) for a, b in zip(tokens[k:i], tokens[k + 1:i]) if a.type == "ELSE"
                                  and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos)), None)
                     if pair is not None:
+                        where = pair[0]  # the defect is there, not at the IF that stays open because of it
                         hint = "`ELSE IF` opens a second IF that needs its own ENDIF: write `ELSEIF`"
                         # One keyword for the two words: the chain then ends at the ENDIF that is there.
                         repair, title = (pair[0].start_pos, pair[1].end_pos, "ELSEIF"), "Replace `ELSE IF` with `ELSEIF`"
