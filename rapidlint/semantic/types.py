@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any, Iterator
 
 from rapidlint.semantic import values
 from rapidlint.semantic.arg_repair import CallText, repair
-from rapidlint.semantic.value_repair import no_init_repair, repair_of
+from rapidlint.semantic.value_repair import RECORD_EXAMPLES, no_init_repair, operator_hint, repair_of, resized
 from rapidlint.semantic.arguments import (DEFAULTS, ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
                                           user_signature)
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
@@ -996,7 +996,7 @@ class _Checker:
             if _is_ctime(e.left) or _is_ctime(e.right):
                 self.issue("ctime", e.span, f"CTime() used as a number: {problem}", hint=CTIME_HINT)
             else:
-                self.issue("operator", e.span, problem, hint=_operator_hint(op, left, right, e, self.where.file))
+                self.issue("operator", e.span, problem, hint=operator_hint(op, left, right, e, self.where.file))
         return result
 
     # ------------------------------------------------------------------------------------------- aggregates
@@ -1016,7 +1016,7 @@ class _Checker:
                            f"array aggregate has {len(e.items)} element{'s' if len(e.items) != 1 else ''}; "
                            f"{expected} needs {size}",
                            hint=f"give exactly {size} values, one per element: "
-                                f"`{_resized(self.where.file, e, size)}`")
+                                f"`{resized(self.where.file, e, size)}`")
             elem = expected.element()
             for item in e.items:
                 self._aggregate_item(item, elem, depth, None)
@@ -1038,7 +1038,7 @@ class _Checker:
                        f"{expected} aggregate has {len(e.items)} component{'s' if len(e.items) != 1 else ''}; "
                        f"a {expected} has {n}",
                        hint=f"{expected} = {self.env.shape_text(expected)}: write all {n}, e.g. "
-                            f"`{_RECORD_EXAMPLES.get(expected.key, '[' + ', '.join(c for c, _ in comps) + ']')}`")
+                            f"`{RECORD_EXAMPLES.get(expected.key, '[' + ', '.join(c for c, _ in comps) + ']')}`")
             for i, item in enumerate(e.items):
                 self._aggregate_item(item, comps[i][1] if i < n else None, depth, None)
             return expected
@@ -1532,34 +1532,6 @@ def _comparable(a: RType, b: RType) -> bool:
     return ak == bk or (ak in NUMERIC and bk in NUMERIC)
 
 
-def _operator_hint(op: str, left: RType, right: RType, e: ast.Binary | None = None,
-                   f: "ParsedFile | None" = None) -> str | None:
-    lk, rk = value_key(left), value_key(right)
-    lt = _text(f, e.left) if e is not None and f is not None else "a"
-    rt = _text(f, e.right) if e is not None and f is not None else "b"
-    if op == "+" and "string" in (lk, rk) and (lk in NUMERIC or rk in NUMERIC):
-        fixed = f"{lt} + NumToStr({rt}, 0)" if lk == "string" else f"NumToStr({lt}, 0) + {rt}"
-        return f"RAPID does not convert numbers to text implicitly: write `{fixed}` (or ValToStr)"
-    if op == "+" and "string" in (lk, rk) and "bool" in (lk, rk):
-        fixed = f"{lt} + ValToStr({rt})" if lk == "string" else f"ValToStr({lt}) + {rt}"
-        return f"convert the bool: `{fixed}`"
-    if op in ("<", "<=", ">", ">=") and lk == "string" and rk == "string":
-        return f"order strings with `StrOrder({lt}, {rt}, STR_UPPER)`"
-    if op in ("AND", "OR", "XOR") and (lk in NUMERIC or rk in NUMERIC):
-        return "compare numbers (and signal values) explicitly: `di1 = 1 AND di2 = 1`"
-    if op in ("=", "<>") and {lk, rk} == {"bool", "num"}:
-        side = None if e is None else e.right if lk == "bool" else e.left
-        value = side.value if isinstance(side, ast.NumLit) else None
-        word = {1: "TRUE", 0: "FALSE"}.get(value) if value is not None else None
-        if word is not None:
-            fixed = f"{lt} {op} {word}" if lk == "bool" else f"{word} {op} {rt}"
-            return f"a bool is TRUE or FALSE, not 1/0: write `{fixed}`"
-        return "a bool is TRUE or FALSE, not 1/0; a signal's value is a number: compare it with `1` or `0`"
-    if op in ("+", "-") and lk == "robtarget":
-        return f"offset a robtarget with `Offs({lt}, dx, dy, dz)` or `RelTool({lt}, dx, dy, dz)`, or change `{lt}.trans`"
-    return None
-
-
 # ------------------------------------------------------------------------------------------------------ helpers
 
 
@@ -1577,27 +1549,6 @@ def _base_name(target: ast.Node) -> ast.NameRef | None:
     while isinstance(target, (ast.Index, ast.Component)):
         target = target.base
     return target if isinstance(target, ast.NameRef) else None
-
-
-# A valid value of the records generated code gets wrong most, for hints.
-_RECORD_EXAMPLES = {
-    "robtarget": "[[x,y,z],[1,0,0,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
-    "jointtarget": "[[0,0,0,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
-    "tooldata": "[TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]]",
-    "wobjdata": "[FALSE,TRUE,\"\",[[0,0,0],[1,0,0,0]],[[0,0,0],[1,0,0,0]]]",
-    "loaddata": "[1,[0,0,50],[1,0,0,0],0,0,0]",
-    "pose": "[[0,0,0],[1,0,0,0]]",
-    "speeddata": "[100,500,5000,1000]",
-    "zonedata": "[FALSE,10,15,15,1.5,15,1.5]",
-}
-
-
-def _resized(f: "ParsedFile", e: ast.Aggregate, size: int) -> str:
-    """The array aggregate ``e`` cut or padded (with the last element, else 0) to ``size`` elements."""
-    items = [" ".join(f.span_text(i.span).split()) for i in e.items][:size]
-    fill = items[-1] if items else "0"
-    items += [fill] * (size - len(items))
-    return "[" + ", ".join(items) + "]"
 
 
 def _text(f: "ParsedFile", node: ast.Node) -> str:

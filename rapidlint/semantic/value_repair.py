@@ -9,6 +9,9 @@ argument; this module turns the common slips of generated code into the exact te
 * a bare number where speeddata or zonedata goes (``MoveL p, 100, …``) → the predefined ``v100`` / ``z10``
   (the nearest one when there is none of that value; ``0`` as a zone is ``fine``).
 
+It also words the hints of operators used with the wrong operand types (``"n=" + n`` → ``"n=" + NumToStr(n, 0)``)
+and gives a valid example value of the records generated code gets wrong most.
+
 Safe fixes keep what the program says (0 is false, the text "5" is the number 5); the others pick a value and are
 unsafe.
 """
@@ -139,3 +142,63 @@ def repair_of(e: ast.Node, expected: Any, actual: Any, text: str) -> Repair | No
 
     return value_repair(e, expected.key, value_key(actual), text, expected_dims=expected.dims,
                         actual_dims=actual.dims)
+
+
+# ----------------------------------------------------------------------------------------- operators, records
+
+
+def _text(f, node) -> str:
+    text = f.span_text(node.span) if f is not None else ""
+    return " ".join(text.split()) if len(text) <= 60 else text[:57] + "..."
+
+
+def operator_hint(op: str, left: Any, right: Any, e: ast.Binary | None = None,
+                   f: Any = None) -> str | None:
+    """The hint for operator ``op`` not defined for these operand types, written with the operands as written."""
+    from rapidlint.semantic.types import value_key
+
+    lk, rk = value_key(left), value_key(right)
+    lt = _text(f, e.left) if e is not None and f is not None else "a"
+    rt = _text(f, e.right) if e is not None and f is not None else "b"
+    if op == "+" and "string" in (lk, rk) and (lk in NUMERIC or rk in NUMERIC):
+        fixed = f"{lt} + NumToStr({rt}, 0)" if lk == "string" else f"NumToStr({lt}, 0) + {rt}"
+        return f"RAPID does not convert numbers to text implicitly: write `{fixed}` (or ValToStr)"
+    if op == "+" and "string" in (lk, rk) and "bool" in (lk, rk):
+        fixed = f"{lt} + ValToStr({rt})" if lk == "string" else f"ValToStr({lt}) + {rt}"
+        return f"convert the bool: `{fixed}`"
+    if op in ("<", "<=", ">", ">=") and lk == "string" and rk == "string":
+        return f"order strings with `StrOrder({lt}, {rt}, STR_UPPER)`"
+    if op in ("AND", "OR", "XOR") and (lk in NUMERIC or rk in NUMERIC):
+        return "compare numbers (and signal values) explicitly: `di1 = 1 AND di2 = 1`"
+    if op in ("=", "<>") and {lk, rk} == {"bool", "num"}:
+        side = None if e is None else e.right if lk == "bool" else e.left
+        value = side.value if isinstance(side, ast.NumLit) else None
+        word = {1: "TRUE", 0: "FALSE"}.get(value) if value is not None else None
+        if word is not None:
+            fixed = f"{lt} {op} {word}" if lk == "bool" else f"{word} {op} {rt}"
+            return f"a bool is TRUE or FALSE, not 1/0: write `{fixed}`"
+        return "a bool is TRUE or FALSE, not 1/0; a signal's value is a number: compare it with `1` or `0`"
+    if op in ("+", "-") and lk == "robtarget":
+        return f"offset a robtarget with `Offs({lt}, dx, dy, dz)` or `RelTool({lt}, dx, dy, dz)`, or change `{lt}.trans`"
+    return None
+
+
+# A valid value of the records generated code gets wrong most, for hints.
+RECORD_EXAMPLES = {
+    "robtarget": "[[x,y,z],[1,0,0,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
+    "jointtarget": "[[0,0,0,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]]",
+    "tooldata": "[TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]]",
+    "wobjdata": "[FALSE,TRUE,\"\",[[0,0,0],[1,0,0,0]],[[0,0,0],[1,0,0,0]]]",
+    "loaddata": "[1,[0,0,50],[1,0,0,0],0,0,0]",
+    "pose": "[[0,0,0],[1,0,0,0]]",
+    "speeddata": "[100,500,5000,1000]",
+    "zonedata": "[FALSE,10,15,15,1.5,15,1.5]",
+}
+
+
+def resized(f: Any, e: ast.Aggregate, size: int) -> str:
+    """The array aggregate ``e`` cut or padded (with the last element, else 0) to ``size`` elements."""
+    items = [" ".join(f.span_text(i.span).split()) for i in e.items][:size]
+    fill = items[-1] if items else "0"
+    items += [fill] * (size - len(items))
+    return "[" + ", ".join(items) + "]"
