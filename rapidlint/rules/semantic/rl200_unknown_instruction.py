@@ -26,14 +26,17 @@ class UnknownInstruction(Rule):
     ```
 
     ## Fix
-    Use the RAPID instruction the hint names (`WaitTime 1;`), fix the spelling, or declare the PROC. If the
-    routine is defined on the controller in a module you did not give, list it in `external = [...]`.
+    Use the RAPID instruction the hint names (`WaitTime 1;`), fix the spelling, or declare the PROC. A name that
+    reads as a built-in (by spelling, or by word parts: `SetDigitalOutput` → Set·D·O → `SetDO`, `MoveLinear` →
+    `MoveL`) and whose arguments fit it is reported as that built-in, with the call rewritten and an unsafe fix. If
+    the routine is defined on the controller in a module you did not give, list it in `external = [...]`.
     """
 
     code = UNKNOWN_INSTRUCTION
     name = "unknown-instruction"
     tier = Tier.semantic
     severity = Severity.error
+    fixable = True
     summary = "Call of an instruction or procedure that does not exist"
     examples_pass = ("MODULE m\n  PROC main()\n    WaitTime 1;\n    pick;\n  ENDPROC\n  PROC pick()\n"
                      "    Stop;\n  ENDPROC\nENDMODULE\n",)

@@ -21,13 +21,17 @@ class UnknownArgument(Rule):
     ```
 
     ## Fix
-    Use the parameter's real name (the hint lists the close ones and the routine's optional parameters).
+    Use the parameter's real name. The hint names the optional parameter of the routine nearest by name and by the
+    type of the value (`\\Speed:=30` → `\\V:=30`, `\\Timeout:=5` → `\\MaxTime:=5`, `\\WorkObject` → `\\WObj`), and
+    an unsafe fix renames it. `\\Speed` when the required Speed is given already is this same mistake, reported
+    once.
     """
 
     code = "RL240"
     name = "unknown-argument"
     tier = Tier.semantic
     severity = Severity.error
+    fixable = True
     summary = "Argument names a parameter the routine does not have"
     examples_pass = ("MODULE m\n  PROC main()\n    MoveL Offs(CRobT(),0,0,10), v100, fine, tool0 \\WObj:=wobj0;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -18,13 +18,16 @@ class MissingArgument(Rule):
     ```
 
     ## Fix
-    Give every required argument, in order; the hint shows the signature.
+    Give every required argument, in order. Which one is missing is found from the types of the arguments given
+    (in `MoveAbsJ j, v200, tool0;` a speeddata is followed by a tooldata, so the zone is missing, not the tool); the
+    hint quotes the call with the argument inserted (`fine`, `tool0` …) and an unsafe fix inserts it.
     """
 
     code = "RL241"
     name = "missing-argument"
     tier = Tier.semantic
     severity = Severity.error
+    fixable = True
     summary = "Required argument missing in a call"
     examples_pass = ("MODULE m\n  PROC main()\n    MoveL Offs(CRobT(),0,0,10), v100, z10, tool0;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -20,13 +20,16 @@ class TooManyArguments(Rule):
     ```
 
     ## Fix
-    Remove the extra argument or name it: `TPWrite "Count: " \\Num:=nCount;`.
+    Name it when an optional parameter takes its type: `TPWrite "Count: " \\Num:=nCount;`,
+    `MoveL p, v100, z10, tool0 \\WObj:=wobj1;` (a safe fix when only one optional parameter takes that type), or
+    remove it.
     """
 
     code = "RL242"
     name = "too-many-arguments"
     tier = Tier.semantic
     severity = Severity.error
+    fixable = True
     summary = "More positional arguments than the routine's required parameters"
     examples_pass = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \" \\Num:=3;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \", 3;\n  ENDPROC\nENDMODULE\n",)

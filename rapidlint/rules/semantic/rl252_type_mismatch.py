@@ -23,13 +23,17 @@ class TypeMismatch(Rule):
     ```
 
     ## Fix
-    Convert explicitly (NumToStr, StrToVal, CalcRobT/CalcJointT) or declare the data with the right type.
+    Convert explicitly (NumToStr, StrToVal, CalcRobT/CalcJointT) or declare the data with the right type. The hint
+    writes the value out where it is a literal slip: `VAR bool b := 0;` → `FALSE`, `RETURN 1;` in a bool FUNC →
+    `TRUE`, `"5"` for a num → `5`, `VAR clock c := 0;` → remove `:= 0` (clock data cannot be initialised); these are
+    safe fixes.
     """
 
     code = "RL252"
     name = "type-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    fixable = True
     summary = "Assignment, initial value or RETURN of the wrong type"
     examples_pass = ("MODULE m\n  VAR string s;\n  PROC main()\n    s := NumToStr(3, 0);\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  VAR string s;\n  PROC main()\n    s := 3;\n  ENDPROC\nENDMODULE\n",

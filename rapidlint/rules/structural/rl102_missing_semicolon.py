@@ -23,6 +23,7 @@ class MissingSemicolon(SyntaxProblemRule):
 
     code = "RL102"
     name = "missing-semicolon"
+    fixable = True
     summary = "Statement or declaration not ended with `;`"
     kinds = frozenset({P.MISSING_SEMICOLON})
     examples_pass = (module("    reg1 := 1;\n    reg2 := 2;\n"),)

@@ -26,6 +26,7 @@ class MissingKeyword(SyntaxProblemRule):
 
     code = "RL103"
     name = "missing-keyword"
+    fixable = True
     summary = "THEN or DO missing after an IF, WHILE or FOR header"
     kinds = frozenset({P.MISSING_KEYWORD})
     examples_pass = (module("    WHILE reg1 < 10 DO\n      reg1 := reg1 + 1;\n    ENDWHILE\n"),)

@@ -23,6 +23,7 @@ class ForeignOperator(SyntaxProblemRule):
 
     code = "RL104"
     name = "foreign-operator"
+    fixable = True
     summary = "Operator of another language (==, !=, &&, ||) instead of RAPID's"
     kinds = frozenset({P.FOREIGN_OPERATOR})
     examples_pass = (module("    IF reg1 = 3 AND reg2 <> 1 THEN\n      Stop;\n    ENDIF\n"),)
