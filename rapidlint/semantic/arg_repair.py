@@ -336,14 +336,36 @@ def _rename(sig: Signature, args: list[ast.Argument], binding: Binding, problem:
         return None
     p = best[1]
     written = f"\\{p.name}" + (f":={call.text(arg.value)}" if arg.value is not None and arg.kind == "optional" else "")
-    fix = Fix(message=f"Rename `\\{name}` to `\\{p.name}`", applicability="unsafe",
-              edits=(Edit(start=arg.name.span.start, end=arg.name.span.end, content=p.name),))
+    edits = (Edit(start=arg.name.span.start, end=arg.name.span.end, content=p.name),)
+    where = _declared_place(args, binding, i, p)
+    if where is not None:
+        # Arguments follow the declaration order: `\V` goes right after the Speed, not at the end of the call.
+        gone = Edit(start=args[i - 1].span.end if i > 0 else arg.span.start, end=arg.span.end, content="")
+        edits = (Edit(start=where, end=where, content=" " + written), gone)
+    fix = Fix(message=f"Rename `\\{name}` to `\\{p.name}`" + (" and move it to its place" if where else ""),
+              applicability="unsafe", edits=edits)
     what = f"{'|'.join(p.types)}" if not p.switch else "switch"
     message = f"{label} has no optional argument `\\{name}`; the nearest is \\{p.name} ({what})"
     if sig.param(name) is not None and not sig.slots[sig.param(name).slot].optional:
         message = (f"{label} has no optional argument `\\{name}`: {sig.param(name).name} is its required argument, "
                    f"given already; the optional argument that fits is \\{p.name} ({what})")
-    return ArgProblem("unknown", message, problem.span, hint=f"write `{written}`", fix=fix, arg=i)
+    hint = f"write `{written}`"
+    if where is not None:
+        prev = next(a for a in args if a.span.end == where)
+        hint = f"write `{call.text(prev.value) if prev.value is not None else ''} {written}` (in declaration order)"
+    return ArgProblem("unknown", message, problem.span, hint=hint, fix=fix, arg=i)
+
+
+def _declared_place(args: list[ast.Argument], binding: Binding, i: int, p: FormalParam) -> int | None:
+    """Where argument ``i`` goes as parameter ``p`` when it is not in its declared place: the end of the last
+    argument of an earlier slot; None when it is in place already."""
+    before = [k for k, s in enumerate(binding.slots) if k != i and s is not None and s.index < p.slot]
+    after = [k for k, s in enumerate(binding.slots) if k != i and s is not None and s.index > p.slot]
+    if not before or not after or (before[-1] < i and after[0] > i):
+        return None
+    if after[0] < before[-1]:
+        return None  # the other arguments are out of order themselves: leave the place to the order rule
+    return args[before[-1]].span.end
 
 
 def name_likeness(written: str, real: str) -> float:

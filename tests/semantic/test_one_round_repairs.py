@@ -89,9 +89,11 @@ def test_optional_value_of_several_candidates_is_named_but_unsafe():
 
 
 def test_unknown_optional_is_the_nearest_by_name_and_type():
-    _, found = run("    MoveL p, v100, z10, tGrip \\Speed:=30;\n")
+    text, found = run("    MoveL p, v100, z10, tGrip \\Speed:=30;\n")
     assert [d.code for d in found] == ["RL240"]  # one finding, not backslash + exclusive + type
-    assert found[0].hint == "write `\\V:=30`"
+    assert found[0].hint == "write `v100 \\V:=30` (in declaration order)"
+    fixed = apply(text, found[0])
+    assert "MoveL p, v100 \\V:=30, z10, tGrip;" in fixed and run_text_clean(fixed)
     _, found = run("    WaitDI diPart, 1 \\Timeout:=5;\n")
     d = only(found, "RL240")
     assert d.hint == "write `\\MaxTime:=5`"
