@@ -33,15 +33,16 @@ from typing import TYPE_CHECKING, Any, Iterator
 
 from rapidlint.semantic import values
 from rapidlint.semantic.arg_repair import CallText, repair
-from rapidlint.semantic.value_repair import RECORD_EXAMPLES, no_init_repair, operator_hint, repair_of, resized
+from rapidlint.semantic.value_repair import RECORD_EXAMPLES, no_init_repair, operator_repair, repair_of, resized
 from rapidlint.semantic.arguments import (DEFAULTS, ArgProblem, Binding, FormalParam, Signature, bind, catalog_signature,
                                           user_signature)
 from rapidlint.semantic.symbols import Symbol, TaskSymbols, task_symbols
 from rapidlint.syntax import ast
 
+from rapidlint.diagnostics import Edit, Fix
+
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.context import ParsedFile, TaskContext
-    from rapidlint.diagnostics import Fix
 
 MAX_DEPTH = 150
 
@@ -812,7 +813,9 @@ class _Checker:
             self.expr(s.value, None, 0)
             if r.kind in ("PROC", "TRAP"):
                 self.issue("return-value", s.value.span, f"RETURN with a value in {r.kind} {r.name.text}",
-                           hint=f"only a FUNC returns a value; in a {r.kind} write `RETURN;` — or make it a FUNC")
+                           hint=f"only a FUNC returns a value; in a {r.kind} write `RETURN;` — or make it a FUNC",
+                           fix=Fix(message="Write `RETURN;`", applicability="unsafe",
+                                   edits=(Edit(start=s.span.start, end=s.value.span.end, content="RETURN"),)))
 
     def condition(self, e: ast.Node, word: str) -> None:
         t = self.expr(e, BOOL, 0)
@@ -821,14 +824,19 @@ class _Checker:
         if _is_ctime(e):
             self.issue("ctime", e.span, f"{word} condition is CTime(), a string", hint=CTIME_HINT)
             return
+        fix = None
         if value_key(t) in NUMERIC and not t.dims:
             text = _text(self.where.file, e)
-            hint = f"RAPID does not treat numbers as truth values: compare explicitly, e.g. `{text} = 1`"
+            # What a number means as a condition elsewhere (C, Python): not zero. A digital signal is 0 or 1.
+            test = f"{text} = 1" if t.key in SIGNAL_TYPES else f"{text} <> 0"
+            hint = f"RAPID does not treat numbers as truth values: compare explicitly: `{test}`"
+            fix = Fix(message=f"Write `{test}`", applicability="safe",
+                      edits=(Edit(start=e.span.start, end=e.span.end, content=test),))
         else:
             text = _text(self.where.file, e)
             hint = (f"conditions must be bool expressions: compare, e.g. `{text} <> \"\"`" if value_key(t) == "string"
                     else "conditions must be bool expressions: a comparison (`a = b`), bool data, AND/OR/NOT")
-        self.issue("condition", e.span, f"{word} condition has type {t}, not bool", hint=hint)
+        self.issue("condition", e.span, f"{word} condition has type {t}, not bool", hint=hint, fix=fix)
 
     def reference_target(self, target: ast.Node, what: str) -> None:
         """Report writing to data that cannot be written (CONST, read-only system data, FOR variables)."""
@@ -996,7 +1004,8 @@ class _Checker:
             if _is_ctime(e.left) or _is_ctime(e.right):
                 self.issue("ctime", e.span, f"CTime() used as a number: {problem}", hint=CTIME_HINT)
             else:
-                self.issue("operator", e.span, problem, hint=operator_hint(op, left, right, e, self.where.file))
+                hint, fix = operator_repair(op, left, right, e, self.where.file)
+                self.issue("operator", e.span, problem, hint=hint, fix=fix)
         return result
 
     # ------------------------------------------------------------------------------------------- aggregates
@@ -1016,7 +1025,10 @@ class _Checker:
                            f"array aggregate has {len(e.items)} element{'s' if len(e.items) != 1 else ''}; "
                            f"{expected} needs {size}",
                            hint=f"give exactly {size} values, one per element: "
-                                f"`{resized(self.where.file, e, size)}`")
+                                f"`{resized(self.where.file, e, size)}`",
+                           fix=Fix(message=f"Write {size} values", applicability="unsafe",
+                                   edits=(Edit(start=e.span.start, end=e.span.end,
+                                               content=resized(self.where.file, e, size)),)))
             elem = expected.element()
             for item in e.items:
                 self._aggregate_item(item, elem, depth, None)

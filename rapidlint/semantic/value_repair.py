@@ -152,6 +152,18 @@ def _text(f, node) -> str:
     return " ".join(text.split()) if len(text) <= 60 else text[:57] + "..."
 
 
+def operator_repair(op: str, left: Any, right: Any, e: ast.Binary, f: Any) -> tuple[str | None, Fix | None]:
+    """:func:`operator_hint`, and the fix when the repaired expression is certain: ``b = 1`` → ``b = TRUE``
+    (safe), ``"n=" + n`` → ``"n=" + NumToStr(n, 0)`` (unsafe: it chooses 0 decimals)."""
+    hint = operator_hint(op, left, right, e, f)
+    quoted = hint.split("write `", 1)[1].split("`", 1)[0] if hint and "write `" in hint else None
+    if quoted is None or e is None:
+        return hint, None
+    safe = "TRUE" in quoted or "FALSE" in quoted
+    return hint, Fix(message=f"Write `{quoted}`", applicability="safe" if safe else "unsafe",
+                     edits=(Edit(start=e.span.start, end=e.span.end, content=quoted),))
+
+
 def operator_hint(op: str, left: Any, right: Any, e: ast.Binary | None = None,
                    f: Any = None) -> str | None:
     """The hint for operator ``op`` not defined for these operand types, written with the operands as written."""

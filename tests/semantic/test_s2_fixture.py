@@ -22,7 +22,7 @@ EXPECTED = {
     16: ("RL281", "warning", "500 mm/s"),
     17: ("RL280", "warning", "fine"),
     18: ("RL257", "error", "NumToStr"),
-    19: ("RL250", "error", "= 1"),
+    19: ("RL250", "error", "<> 0`"),
     22: ("RL256", "error", "MoveAbsJ"),
     23: ("RL284", "warning", "\\On"),
     24: ("RL246", "error", "VAR or PERS"),
