@@ -51,31 +51,29 @@ def word_parts(name: str) -> list[str]:
 def parts_reading(candidate: str, words: list[str]) -> float:
     """The share of ``words`` used when ``candidate`` (lower case) is read as non-empty prefixes of some of the
     words, in order, starting with the first word; 0 when it cannot be read so."""
-    best = 0
-    n = len(words)
-    memo: dict[tuple[int, int], int] = {}
+    used = _words_used(candidate, tuple(words), 0, 0, {})
+    return used / len(words) if used > 0 and words else 0.0
 
-    def walk(ci: int, wi: int) -> int:
-        # the most words usable to spell candidate[ci:] from words[wi:]; -1 when impossible
-        if ci == len(candidate):
-            return 0
-        key = (ci, wi)
-        if key in memo:
-            return memo[key]
-        found = -1
-        for w in range(wi, n if ci else min(1, n)):
-            word = words[w]
-            k = 0
-            while k < len(word) and ci + k < len(candidate) and candidate[ci + k] == word[k]:
-                k += 1
-                rest = walk(ci + k, w + 1)
-                if rest >= 0:
-                    found = max(found, rest + 1)
-        memo[key] = found
-        return found
 
-    best = walk(0, 0)
-    return best / n if best > 0 and n else 0.0
+def _words_used(candidate: str, words: tuple[str, ...], ci: int, wi: int, memo: dict) -> int:
+    """The most words usable to spell ``candidate[ci:]`` from ``words[wi:]`` (the first chunk from the first
+    word); -1 when impossible. A module-level function: a recursive closure would be a reference cycle."""
+    if ci == len(candidate):
+        return 0
+    key = (ci, wi)
+    if key in memo:
+        return memo[key]
+    found = -1
+    for w in range(wi, len(words) if ci else min(1, len(words))):
+        word = words[w]
+        k = 0
+        while k < len(word) and ci + k < len(candidate) and candidate[ci + k] == word[k]:
+            k += 1
+            rest = _words_used(candidate, words, ci + k, w + 1, memo)
+            if rest >= 0:
+                found = max(found, rest + 1)
+    memo[key] = found
+    return found
 
 
 def name_score(written: str, candidate: str) -> float:
