@@ -46,6 +46,15 @@ for step in "${steps[@]}"; do
       "$PYTHON" scripts/dependency_ends.py floors >"$WORK/floors.txt" || exit 2
       say "floors: $(tr '\n' ' ' <"$WORK/floors.txt")"
       fresh_venv "$WORK/floors" || exit 2
+      missing=0
+      while read -r req; do  # a floor that the index does not have for this Python is a wrong floor
+        if ! "$WORK/floors/bin/python" -m pip install --dry-run --quiet --no-deps "$req" >/dev/null 2>&1; then
+          say "floors: $req cannot be installed here; versions: $("$WORK/floors/bin/python" -m pip index versions \
+            "${req%%==*}" 2>/dev/null | sed -n 's/^Available versions: //p' | cut -c1-120)"
+          missing=1
+        fi
+      done <"$WORK/floors.txt"
+      if [ $missing -eq 1 ]; then status=1; continue; fi
       if ! "$WORK/floors/bin/python" -m pip install --quiet -c "$WORK/floors.txt" -e "$REPO[all]" \
           >"$WORK/floors-install.log" 2>&1; then
         say "floors: the floors cannot be installed together (see $WORK/floors-install.log)"; status=1; continue
