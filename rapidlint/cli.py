@@ -19,6 +19,7 @@ from typing import Any, Sequence
 
 COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp")
 SEVERITIES = ("error", "warning", "info", "hint", "never")
+RAPID_NAMES = ("*.mod", "*.modx", "*.sys", "*.sysx", "*.prg", "*.pgf")
 
 EPILOG = """\
 commands:
@@ -69,6 +70,11 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("-v", "--verbose", action="store_true",
                      help="also list tasks, skipped files and tracebacks of internal errors")
     out.add_argument("--fail-on", choices=SEVERITIES, help="lowest severity giving exit status 1 (default: error)")
+    out.add_argument("--min-severity", choices=SEVERITIES[:-1],
+                     help="do not report findings below this severity (default: hint, i.e. everything; "
+                          "also `min-severity` in the configuration)")
+    out.add_argument("--show-skipped", action="store_true",
+                     help="list the rules that did not run because an input (--cell, --io, --spec) is missing")
     cfg = check.add_argument_group("configuration")
     cfg.add_argument("--config", metavar="FILE", help="use this configuration file for every file")
     cfg.add_argument("--no-plugins", action="store_true",
@@ -125,6 +131,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"rapidlint {_version()}")
         return 0
     if not args_list or (args_list[0] not in COMMANDS and args_list[0] not in ("-h", "--help", "--version")):
+        mistyped = _mistyped_command(args_list[0]) if args_list else None
+        if mistyped is not None:
+            _err(f"{args_list[0]}: no such command, file or directory; did you mean `rapidlint {mistyped}`?")
+            return 2
         args_list.insert(0, "check")
     parser = build_parser()
     try:
@@ -160,6 +170,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     finally:
         _START_UP.done()
+
+
+def _mistyped_command(word: str) -> str | None:
+    """The command ``word`` is a near miss of, when it is not an existing path (``chek`` → ``check``)."""
+    if word.startswith("-") or word == "" or os.path.exists(word):
+        return None
+    import difflib
+
+    close = difflib.get_close_matches(word.lower(), COMMANDS, n=1, cutoff=0.6)
+    return close[0] if close else None
 
 
 class _StartUp:
@@ -277,7 +297,7 @@ def _check(args: argparse.Namespace) -> int:
 
     overrides = Overrides(
         select=selectors["--select"] if args.select else None, extend_select=selectors["--extend-select"],
-        ignore=selectors["--ignore"], fail_on=args.fail_on, robotware=args.robotware, entry=args.entry,
+        ignore=selectors["--ignore"], fail_on=args.fail_on, min_severity=args.min_severity, robotware=args.robotware, entry=args.entry,
         io=absolute(args.io), cell=absolute(args.cell), spec=absolute(args.spec))
     if args.config and not Path(args.config).is_file():
         raise UsageError(f"{args.config}: configuration file not found (--config)")
@@ -297,7 +317,8 @@ def _check(args: argparse.Namespace) -> int:
         raise UsageError(f"--output-format: unknown format {fmt_name!r} (available: {', '.join(sorted(formats))})")
     color = _want_color(args.output_file)
     options = FormatOptions(show_source=args.show_source if args.show_source is not None else True, color=color,
-                            quiet=args.quiet, unsafe_fixes=args.unsafe_fixes, fix_mode=args.fix)
+                            quiet=args.quiet, unsafe_fixes=args.unsafe_fixes, fix_mode=args.fix,
+                            show_skipped=args.show_skipped or args.verbose)
     formatter = formats[fmt_name](options)
     fail_on = args.fail_on or base_config.fail_on
     # --fix and --diff re-check the changed files and need every syntax tree in this process
@@ -333,8 +354,9 @@ def _output(args, report, formatter, fail_on: str, *, stdin: bool, stream=None) 
         _verbose(report)
     for error in report.errors:
         _err(error)
-    if not stdin and not report.files and not report.diagnostics:
-        _err(f"no RAPID files found under {', '.join(args.paths or ['.'])}", kind="warning")
+    for path in report.empty_paths:
+        _err(f"{path}: no RAPID file found (searched for {', '.join(RAPID_NAMES)}; hidden and excluded "
+             "directories are skipped)")
     text = formatter.format_statistics(report) if args.statistics else formatter.format(report)
     _write(text, args.output_file, stream)
     return report.exit_code(fail_on)
@@ -410,31 +432,34 @@ def _find_rule(registry, text: str):
         from rapidlint.errors import UsageError
         from rapidlint.rules.registry import UnknownSelector
 
-        raise UsageError(str(UnknownSelector(text, registry._suggest(text))).replace("code, prefix or name",
-                                                                                   "rule"))
+        suggestion = registry._suggest(text)
+        hint = f" (did you mean {suggestion}?)" if suggestion else ""
+        raise UsageError(f"no rule has the code or name {text!r}{hint}; `rapidlint rules` lists them")
     return rule
 
 
 def _rule(args: argparse.Namespace) -> int:
+    from rapidlint.rules.doc_text import inline, terminal_text, without_lead
+
     host = _host(args.no_plugins)
     rule = _find_rule(host.registry, args.rule)
-    lines = [f"{rule.code} {rule.name}", "",
+    lines = [f"{rule.code} {rule.name}: {inline(rule.summary)}", "",
              f"tier: {rule.tier.value}   severity: {rule.severity.value}   scope: {rule.scope}   "
              f"fixable: {'yes' if rule.fixable else 'no'}   plugin: {host.registry.plugin_of(rule)}"]
     if rule.requires:
         lines.append(f"requires: {', '.join(sorted(rule.requires))}")
     if not rule.default_enabled:
         lines.append("not enabled by default: select it explicitly")
-    lines += ["", rule.summary]
-    doc = rule.documentation()
+    doc = without_lead(rule)
     if doc:
-        lines += ["", doc]
+        lines += ["", terminal_text(doc)]
     if rule.config_model is not None:
         lines += ["", f"Options ([tool.rapidlint.rules.{rule.name}]):"]
         for name, info in rule.config_model.model_fields.items():
-            default = "" if info.is_required() else f" = {info.default!r}"
-            desc = f" — {info.description}" if info.description else ""
-            lines.append(f"  {name}{default}{desc}")
+            key = info.alias or name
+            default = "" if info.is_required() else f" = {_toml_value(info.default)}"
+            desc = f" — {inline(info.description)}" if info.description else ""
+            lines.append(f"  {key}{default}{desc}")
     for title, examples in (("Passes", rule.examples_pass), ("Fails", rule.examples_fail)):
         for i, example in enumerate(examples, 1):
             lines += ["", f"{title} (example {i}):", _indent(example.rstrip("\n"))]
@@ -442,6 +467,18 @@ def _rule(args: argparse.Namespace) -> int:
                 lines += _example_findings(host, rule, example)
     print("\n".join(lines))
     return 0
+
+
+def _toml_value(value: Any) -> str:
+    import json
+
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float, str)):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    return repr(value)
 
 
 def _example_findings(host, rule, example: str) -> list[str]:

@@ -30,7 +30,7 @@ from __future__ import annotations
 import difflib
 import os
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
@@ -39,6 +39,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationError,
 from rapidlint.errors import ConfigError
 
 FailOn = Literal["error", "warning", "info", "hint", "never"]
+SeverityName = Literal["error", "warning", "info", "hint"]
 CONFIG_FILES = ("rapidlint.toml", "pyproject.toml")
 
 
@@ -61,6 +62,9 @@ class Config(BaseModel):
         per_file_ignores: glob → selectors ignored in matching files (globs without ``/`` match the file name).
         exclude: globs of files and directories that discovery skips.
         fail_on: lowest severity that makes the exit status 1.
+        severity: selector (code, prefix or rule name) → the severity its findings get (the most specific selector
+            wins, as in ``select``/``ignore``).
+        min_severity: findings below this severity are not reported (the summary counts them as hidden).
         robotware: RobotWare major version, ``"6"`` or ``"7"``; None detects it per task (``.modx``/``.sysx``
             files or a RobotWare 7 backup → 7, else 6).
         entry: name of the entry routine of a task.
@@ -82,6 +86,8 @@ class Config(BaseModel):
     per_file_ignores: dict[str, list[str]] = Field(default_factory=dict)
     exclude: list[str] = Field(default_factory=list)
     fail_on: FailOn = "error"
+    severity: dict[str, SeverityName] = Field(default_factory=dict)
+    min_severity: SeverityName = "hint"
     robotware: Literal["6", "7"] | None = None
     entry: str = Field(default="main", pattern=r"^[A-Za-z][A-Za-z0-9_]*$")
     tasks: dict[str, TaskTable] = Field(default_factory=dict)
@@ -176,7 +182,7 @@ class Config(BaseModel):
             update["extend_select"] = [*self.extend_select, *overrides.extend_select]
         if overrides.ignore:
             update["ignore"] = [*self.ignore, *overrides.ignore]
-        for key in ("fail_on", "robotware", "entry", "io", "cell", "spec", "output_format"):
+        for key in ("fail_on", "min_severity", "robotware", "entry", "io", "cell", "spec", "output_format"):
             value = getattr(overrides, key)
             if value is not None:
                 update[key] = str(value) if key in ("io", "cell", "spec") else value
@@ -201,6 +207,7 @@ class Overrides:
     extend_select: tuple[str, ...] = ()
     ignore: tuple[str, ...] = ()
     fail_on: str | None = None
+    min_severity: str | None = None
     robotware: str | None = None
     entry: str | None = None
     io: str | None = None
@@ -221,6 +228,7 @@ class BoundConfig:
     rule_options: dict[str, BaseModel]
     plugin_options: dict[str, BaseModel]
     per_file: list[tuple[str, frozenset[str]]]
+    severity: dict[str, str] = field(default_factory=dict)  # code → severity set by the configuration
 
     @classmethod
     def build(cls, config: Config, registry: Any, plugin_models: dict[str, type[BaseModel]]) -> "BoundConfig":
@@ -244,6 +252,13 @@ class BoundConfig:
             selectors = parse(f'per_file_ignores."{pattern}"', values)
             codes = frozenset(r.code for s in selectors for r in registry.matching(s))
             per_file.append((pattern, codes))
+
+        severity: dict[str, tuple[int, str]] = {}
+        for text, value in config.severity.items():
+            (selector,) = parse(f'severity."{text}"', [text])
+            for rule in registry.matching(selector):
+                if rule.code not in severity or severity[rule.code][0] <= selector.specificity:
+                    severity[rule.code] = (selector.specificity, value)
 
         rule_options: dict[str, BaseModel] = {}
         for rule in registry:
@@ -274,7 +289,7 @@ class BoundConfig:
             if section not in plugin_models:
                 known = ", ".join(sorted(plugin_models)) or "none are loaded"
                 raise config.error(f"plugins.{section}", f"no loaded plugin reads this section (known: {known})")
-        return cls(enabled, rule_options, plugin_options, per_file)
+        return cls(enabled, rule_options, plugin_options, per_file, {c: v for c, (_, v) in severity.items()})
 
 
 # ------------------------------------------------------------------------------------------------- loading

@@ -15,8 +15,9 @@ How a run goes:
   file, task-scope rules once per task; each later tier runs on whatever parsed. Findings of the semantic and
   execution tiers inside a routine that lost statements to syntax errors are dropped: they would be consequences
   of the broken text, not news.
-* A rule whose ``requires`` names an input that is not available is skipped; one ``RL002`` finding per missing
-  input lists the skipped rules. A rule that raises becomes one ``RL001`` finding naming the rule and its plugin.
+* A rule whose ``requires`` names an input that is not available is skipped; what did not run is recorded once per
+  missing input as run metadata (:attr:`Report.not_run`, code ``RL002``: the summary line, JSON and SARIF say
+  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule and its plugin.
 * Then: ``per_file_ignores`` and the per-file selection, suppression comments (with ``RL003``/``RL004``),
   de-duplication, sorting, and the ``rapidlint_post_process`` hooks.
 """
@@ -66,6 +67,35 @@ class TaskSummary:
     robotware: str
 
 
+@dataclass(frozen=True)
+class NotRun:
+    """Rules that did not run because an input they need was missing: run metadata, not a finding (RL002).
+
+    Attributes:
+        input: the missing input (``cell``, ``io``, ``spec`` or a plugin's).
+        what: ``"execution tier"`` when every enabled rule of a tier needed it, else ``"N rules"``.
+        how: how to give the input.
+        rules: the codes of the rules that did not run.
+    """
+
+    input: str
+    what: str
+    how: str
+    rules: tuple[str, ...]
+
+    @property
+    def message(self) -> str:
+        return f"{self.what} skipped (needs {self.input}): {self.how}"
+
+    @property
+    def short(self) -> str:
+        flag = f"--{self.input}" if self.input in INPUT_HINTS else self.input
+        return f"{self.what} (needs {flag})"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"input": self.input, "message": self.message, "rules": list(self.rules)}
+
+
 @dataclass
 class Report:
     """The result of a run.
@@ -80,6 +110,10 @@ class Report:
         tracebacks: tracebacks of internal errors (shown with ``-v``).
         fixed: number of fixes applied (``--fix``).
         parsed: display path → parsed file (syntax tree and syntax problems), for tools built on the engine.
+        not_run: rules skipped for a missing input, once per input (RL002; unless RL002 is ignored).
+        empty_paths: paths given to :meth:`Linter.lint_paths` that yielded no RAPID file and no finding (an empty
+            or mistyped directory): a usage problem, exit status 2.
+        hidden: findings below ``min_severity`` that were dropped, by severity.
     """
 
     diagnostics: list[Diagnostic] = field(default_factory=list)
@@ -91,6 +125,9 @@ class Report:
     tracebacks: list[str] = field(default_factory=list, repr=False)
     fixed: int = 0
     parsed: dict[str, ParsedFile] = field(default_factory=dict, repr=False)
+    not_run: list[NotRun] = field(default_factory=list)
+    empty_paths: list[str] = field(default_factory=list)
+    hidden: dict[str, int] = field(default_factory=dict)
     # The run's rule registry (formats describe exactly the rules that ran), the optional inputs of the first
     # task (cell, spec … as loaded), and every task's context (its cached analyses: symbols, simulation trace).
     registry: Any = field(default=None, repr=False)
@@ -119,6 +156,7 @@ class Report:
             "fixable": len(self.fixable()),
             "fixable_unsafe": len(self.fixable(unsafe=True)) - len(self.fixable()),
             "fixed": self.fixed,
+            "hidden": dict(self.hidden),
         }
 
     def to_json(self) -> dict[str, Any]:
@@ -128,6 +166,7 @@ class Report:
             "diagnostics": [d.to_json() for d in self.diagnostics],
             "summary": self.summary,
             "errors": list(self.errors),
+            "not_run": [n.to_json() for n in self.not_run],
         }
 
     @property
@@ -135,8 +174,9 @@ class Report:
         return bool(self.errors) or any(d.code == "RL001" for d in self.diagnostics)
 
     def exit_code(self, fail_on: str = "error") -> int:
-        """0 clean, 1 findings at or above ``fail_on``, 2 when a rule, analysis or plugin failed."""
-        if self.has_internal_error:
+        """0 clean, 1 findings at or above ``fail_on``, 2 when a rule, analysis or plugin failed or a path given
+        yielded no RAPID file (the exit status of ``rapidlint check``)."""
+        if self.has_internal_error or self.empty_paths:
             return 2
         if fail_on == "never":
             return 0
@@ -319,6 +359,7 @@ class _Run:
         self.task_configs: dict[int, Config] = {}
         self.ran: dict[str, set[str]] = {}  # file path -> codes of the rules that ran on it
         self.skipped_inputs: dict[str, tuple[set[str], str]] = {}  # input → (rules needing it, first file)
+        self.not_run: dict[str, NotRun] = {}  # RL002 message → what it says, structured
         self.failed_analyses: dict[tuple[int, str], tuple[AnalysisFailed, list[str], Task]] = {}
         self._inputs: dict[int, _LazyInputs] = {}
         self._rules: dict[type[Rule], Rule] = {}
@@ -350,6 +391,8 @@ class _Run:
                 self._form_tasks(found)
                 diagnostics = self._check_tasks()
         session.tasks = self.tasks
+        diagnostics = self._not_run_to_metadata(diagnostics)
+        diagnostics = self._severities(diagnostics, stdin)
         diagnostics = self.host.post_process(diagnostics, session)
         self.report.diagnostics = sorted(diagnostics, key=Diagnostic.sort_key)
         self.report.registry = self.registry
@@ -360,7 +403,20 @@ class _Run:
             TaskSummary(t.name, t.discovery, [f.path for f in t.files], t.robotware) for t in self.tasks]
         self.host.session_finish(session, self.report)
         self.report.errors = [str(e) for e in self.host.errors]
+        if stdin is None:
+            self.report.empty_paths = self._empty_paths()
         return self.report
+
+    def _empty_paths(self) -> list[str]:
+        """The run's paths under which no file was checked and nothing was found."""
+        seen = [_resolve(Path(f)) for f in self.report.files]
+        seen += [_resolve(Path(d.location.path)) for d in self.report.diagnostics]
+        empty = []
+        for p in self.paths:
+            rp = _resolve(p)
+            if not any(f == rp or rp in f.parents for f in seen):
+                empty.append(_display(p))
+        return empty
 
     # -------------------------------------------------------------------------------------------- discovery
 
@@ -642,8 +698,44 @@ class _Run:
                 what = f"{len(rules)} rule{'s' if len(rules) > 1 else ''}"
             how = INPUT_HINTS.get(name, f"no plugin provides the input {name!r}")
             listed = ", ".join(f"{r.code} {r.name}" for r in rules[:8]) + (" …" if len(rules) > 8 else "")
-            self._emit_meta("RL002", _file_location(path), f"{what} skipped (needs {name}): {how}",
-                            hint=f"not run: {listed}")
+            note = NotRun(name, what, how, tuple(r.code for r in rules))
+            self.not_run[note.message] = note
+            # emitted as a finding first, so that selection and suppression apply to it like to any other
+            self._emit_meta("RL002", _file_location(path), note.message, hint=f"not run: {listed}")
+
+    def _severities(self, diagnostics: list[Diagnostic], stdin: SourceFile | None) -> list[Diagnostic]:
+        """The configured severity of each finding (``severity``), then ``min_severity``: findings below it are
+        dropped and counted in :attr:`Report.hidden`. Both come from the configuration of the finding's file."""
+        configs: dict[str, Config] = {}
+        kept = []
+        for d in diagnostics:
+            path = d.location.path
+            config = configs.get(path)
+            if config is None:
+                if stdin is not None and path == stdin.path:
+                    target = Path(path) if path != "<stdin>" else None
+                else:
+                    target = Path(path) if path and not path.startswith("<") else None
+                config = configs[path] = self.resolver.for_path(target)
+            wanted = config.bound.severity.get(d.code)
+            if wanted is not None and wanted != d.severity.value:
+                d = d.model_copy(update={"severity": Severity(wanted)})
+            if d.severity.rank < Severity(config.min_severity).rank:
+                self.report.hidden[d.severity.value] = self.report.hidden.get(d.severity.value, 0) + 1
+                continue
+            kept.append(d)
+        return kept
+
+    def _not_run_to_metadata(self, diagnostics: list[Diagnostic]) -> list[Diagnostic]:
+        """Move the RL002 findings that survived selection into :attr:`Report.not_run`."""
+        kept = []
+        for d in diagnostics:
+            note = self.not_run.get(d.message) if d.code == "RL002" else None
+            if note is None:
+                kept.append(d)
+            elif note not in self.report.not_run:
+                self.report.not_run.append(note)
+        return kept
 
     # ------------------------------------------------------------------------------------ filtering, dedupe
 
@@ -762,12 +854,11 @@ def check_rule_examples(rule_cls: type[Rule], *, inputs: Mapping[str, Any] | Non
                     problems.append(f"{label}: does not parse: {parsed.problems[0].message}")
             report = linter.lint_source(text, f"example_{i}.mod")
             own = [d for d in report.diagnostics if d.code == rule_cls.code]
-            skipped = [d for d in report.diagnostics if d.code == "RL002"]
             crashed = [d for d in report.diagnostics if d.code == "RL001"]
             if crashed:
                 problems.append(f"{label}: {crashed[0].message}")
-            elif skipped:
-                problems.append(f"{label}: not run: {skipped[0].message}")
+            elif report.not_run:
+                problems.append(f"{label}: not run: {report.not_run[0].message}")
             elif kind == "examples_pass" and own:
                 d = own[0]
                 problems.append(f"{label}: reported {d.location.line}:{d.location.column} {d.message}")

@@ -61,11 +61,18 @@ class _Out(BaseModel):
 class ValidationResult(_Out):
     """What ``validate_rapid`` returns."""
 
-    clean: bool = Field(description="No error or warning.")
+    clean: bool = Field(description="`rapidlint check` with the same files and options would exit 0: no finding "
+                                    "at or above the configuration's fail-on severity (default: error), no internal "
+                                    "error, and the path held RAPID files.")
+    exit_status: int = Field(description="The exit status `rapidlint check` would give: 0 clean, 1 findings at or "
+                                         "above fail-on, 2 an internal error or a path without RAPID files.")
     counts: dict[str, int] = Field(description="Number of findings per severity (error, warning, info, hint).")
     diagnostics: list[Diagnostic] = Field(description="The findings, sorted by file, line and column.")
     files: list[str] = Field(description="The files checked, relative to the server root.")
     errors: list[str] = Field(default_factory=list, description="Problems outside any file (plugins).")
+    not_run: list[str] = Field(default_factory=list,
+                               description="Rules that did not run because an input was missing, and how to give "
+                                           "it (e.g. the execution tier without a cell).")
 
 
 class PlacedPart(_Out):
@@ -184,11 +191,13 @@ class RapidlintTools:
     def validate_rapid(self, source: str | None = None, path: str | None = None, cell: str | None = None,
                        spec: str | None = None, config: str | None = None,
                        file_name: str | None = None) -> ValidationResult:
-        report = self._lint(source, path, cell, spec, config, file_name)
-        counts = report.counts_by_severity()
-        return ValidationResult(clean=counts["error"] == 0 and counts["warning"] == 0, counts=counts,
+        captured: dict[str, Any] = {}
+        report = self._lint(source, path, cell, spec, config, file_name, capture=captured)
+        # the CLI's exit status: fail-on from the configuration of the (first) path, as `rapidlint check` reads it
+        status = report.exit_code(captured["fail_on"])
+        return ValidationResult(clean=status == 0, exit_status=status, counts=report.counts_by_severity(),
                                 diagnostics=list(report.diagnostics), files=list(report.files),
-                                errors=list(report.errors))
+                                errors=list(report.errors), not_run=[n.message for n in report.not_run])
 
     def simulate_rapid(self, cell: str, source: str | None = None, path: str | None = None,
                        config: str | None = None, file_name: str | None = None) -> SimulationResult:
@@ -235,7 +244,7 @@ class RapidlintTools:
         registry = self.host.registry
         cls = registry.get(rule.strip()) if rule and rule.strip() else None
         if cls is None:
-            close = _close_rule(rule.strip(), registry)
+            close = registry.suggest(rule.strip())
             raise ToolInputError(f"no rule has the code or name {rule!r}"
                                  + (f" (did you mean {close}?)" if close else "") + "; list_rules lists them")
         return RuleDoc(code=cls.code, name=cls.name, tier=cls.tier.value, severity=cls.severity.value,
@@ -333,6 +342,9 @@ class RapidlintTools:
             raise _tool_error(exc) from None
         if capture is not None:
             capture["session"] = box.get("session")
+            with _cwd(self.root):
+                first = target.relative_to(self.root).as_posix() or "." if target is not None else None
+                capture["fail_on"] = linter.resolver.for_path(first).fail_on
         return report
 
     # ---------------------------------------------------------------------------------------------- inputs
@@ -483,21 +495,6 @@ class _cwd:
 
 
 _RUN_LOCK = threading.RLock()
-
-
-def _close_rule(text: str, registry: Any) -> str | None:
-    """The code or name meant by a mistyped one: letters O/I/l typed for digits first, then the closest match."""
-    m = re.fullmatch(r"([A-Za-z]+)([0-9OoIl]{3})", text)
-    if m:
-        digits = m.group(2).translate(str.maketrans("OoIl", "0011"))
-        code = m.group(1).upper() + digits
-        if code in registry.by_code:
-            return code
-    from difflib import get_close_matches
-
-    close = (get_close_matches(text.upper(), list(registry.by_code), n=1)
-             or get_close_matches(text.lower(), list(registry.by_name), n=1))
-    return close[0] if close else None
 
 
 def _rounded(values: Any, digits: int) -> list[float]:

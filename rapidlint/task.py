@@ -20,6 +20,8 @@ that this happened.
 Directories are searched recursively for ``.mod .modx .sys .sysx .prg`` (any case), skipping hidden directories
 and the configuration's ``exclude`` globs. A ``.mod`` that is not RAPID (``go.mod``, Modula-2, Fortran, AMPL) is
 recognised by its content and skipped: silently during a search, with an ``RL007`` finding when named explicitly.
+A file named explicitly whose suffix is not a RAPID one (``readme.txt``, ``a.py``) is not read: an ``RL007`` finding
+says it was skipped.
 """
 
 from __future__ import annotations
@@ -156,6 +158,14 @@ class Discoverer:
                 out.explicit.add(rp)
                 if is_program_file(p.name):
                     self._program_file(p, out)
+                elif not is_rapid_name(p.name):
+                    # named explicitly, but not RAPID by its name: never parsed as RAPID (a readme, a script)
+                    suffix = p.suffix or "no suffix"
+                    out.notes.append(FileNote(
+                        "RL007", p, f"skipped: not a RAPID file ({suffix}; RAPID modules end in "
+                                    f"{', '.join(RAPID_SUFFIXES)}, program files in {', '.join(PROGRAM_SUFFIXES)})",
+                        hint="pass RAPID files or directories; to check this text anyway, rename it or pipe it: "
+                             f"rapidlint check - --stdin-filename {p.stem}.mod < {p.name}"))
                 elif rp not in self._claimed:
                     self._claimed.add(rp)
                     loose_args.append(p)

@@ -41,6 +41,8 @@ class FormatOptions:
         quiet: print findings only, no summary lines.
         unsafe_fixes: unsafe fixes are enabled (they count as available, not hidden).
         fix_mode: ``--fix`` was given (the summary then says what was fixed).
+        show_skipped: list the rules that did not run for a missing input, with how to give it
+            (``--show-skipped``, ``--verbose``); otherwise the closing line names them briefly.
     """
 
     show_source: bool = True
@@ -48,6 +50,7 @@ class FormatOptions:
     quiet: bool = False
     unsafe_fixes: bool = False
     fix_mode: bool = False
+    show_skipped: bool = False
 
 
 class Formatter:
@@ -86,22 +89,37 @@ class Formatter:
         return d.fix is not None and (d.fix.applicability == "safe" or self.options.unsafe_fixes)
 
     def summary_lines(self, report: "Report") -> list[str]:
-        """Ruff-style closing lines: the counts, what ``--fix`` could do, what was fixed."""
+        """Ruff-style closing lines: the counts, what ``--fix`` could do, what was fixed.
+
+        A clean run says only "All checks passed!". Rules that did not run for a missing input are named on the
+        "Found …" line when there are findings (they may be why a problem was not found), in full with
+        ``show_skipped``; findings hidden by ``min_severity`` are counted.
+        """
         if self.options.quiet:
             return []
         lines = []
         if report.fixed:
             lines.append(f"Fixed {report.fixed} problem{'s' if report.fixed != 1 else ''}.")
         n = len(report.diagnostics)
+        not_run = list(getattr(report, "not_run", []) or [])
+        hidden = sum((getattr(report, "hidden", None) or {}).values())
         if n == 0:
-            if not report.fixed:
-                lines.append(self.paint("All checks passed!", "green", "bold"))
+            if not report.fixed and not getattr(report, "empty_paths", None):  # not a pass: nothing was checked
+                lines.append(self.paint("All checks passed!", "green", "bold")
+                             + (f" ({hidden} below min-severity not shown.)" if hidden else ""))
+            lines.extend(self._not_run_lines(not_run))
             return lines
         counts = report.counts_by_severity()
         parts = [f"{c} {sev}{'s' if c != 1 else ''}" for sev, c in counts.items() if c]
-        lines.append(f"Found {n} problem{'s' if n != 1 else ''} ({', '.join(parts)}) in "
-                     f"{len({d.location.path for d in report.diagnostics})} file"
-                     f"{'s' if len({d.location.path for d in report.diagnostics}) != 1 else ''}.")
+        files = len({d.location.path for d in report.diagnostics})
+        line = (f"Found {n} problem{'s' if n != 1 else ''} ({', '.join(parts)}) in "
+                f"{files} file{'s' if files != 1 else ''}.")
+        if hidden:
+            line += f" {hidden} below min-severity not shown."
+        if not_run and not self.options.show_skipped:
+            line += " Not run: " + ", ".join(x.short for x in not_run) + "; see --show-skipped."
+        lines.append(line)
+        lines.extend(self._not_run_lines(not_run))
         safe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.applicability == "safe")
         unsafe = sum(1 for d in report.diagnostics if d.fix is not None and d.fix.applicability == "unsafe")
         fixable = safe + (unsafe if self.options.unsafe_fixes else 0)
@@ -111,6 +129,15 @@ class Formatter:
         if unsafe and not self.options.unsafe_fixes:
             lines.append(f"({unsafe} more fix{'es' if unsafe != 1 else ''} available with `--unsafe-fixes`.)")
         return lines
+
+    def _not_run_lines(self, not_run: list) -> list[str]:
+        if not self.options.show_skipped:
+            return []
+        out = []
+        for x in not_run:
+            shown = ", ".join(x.rules[:12]) + (" …" if len(x.rules) > 12 else "")
+            out.append(f"Not run: {x.what}, needs {x.input}: {x.how}. Rules: {shown}")
+        return out
 
 
 def statistics_rows(report: "Report") -> list[tuple[str, int, str, bool]]:

@@ -115,6 +115,10 @@ def sarif_log(report: "Report", *, registry: Any = None, root: Path | None = Non
 
     errors = list(getattr(report, "errors", []) or [])
     notifications = [{"level": "error", "message": {"text": e}} for e in errors]
+    # rules that did not run for a missing input: a fact about the run, not a result
+    notifications += [{"level": "note", "message": {"text": f"{x.message} (rules: {', '.join(x.rules)})"},
+                       "descriptor": {"id": "RL002"}, "properties": {"input": x.input, "rules": list(x.rules)}}
+                      for x in getattr(report, "not_run", []) or []]
     internal = [d for d in diagnostics if d.code == "RL001"]
     invocation: dict[str, Any] = {"executionSuccessful": not errors and not internal}
     if notifications:

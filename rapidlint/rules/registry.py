@@ -112,11 +112,27 @@ class RuleRegistry:
         return [r for r in self.rules if selector.matches(r)]
 
     def _suggest(self, raw: str) -> str | None:
+        return self.suggest(raw)
+
+    def suggest(self, raw: str) -> str | None:
+        """The code, prefix or name that ``raw`` is a likely typo of, or None.
+
+        A code-like text is compared with codes only, and a code is suggested only one edit away (a digit wrong,
+        missing, doubled or swapped; the letters O/I/l typed for 0/1 count as right): ``RL2200`` → ``RL220``,
+        but ``RL999`` has no near code — a code two digits off is a different rule, not a typo. Other text is
+        compared with rule names.
+        """
         import difflib
 
-        candidates = list(self.by_code) + list(self.by_name)
-        key = raw.upper() if _PREFIX.match(raw.upper()) else raw.lower()
-        close = difflib.get_close_matches(key, candidates, n=1, cutoff=0.75)
+        text = raw.strip()
+        m = re.fullmatch(r"([A-Za-z]+)([0-9OoIl]{1,4})", text)
+        if m:
+            code = m.group(1).upper() + m.group(2).translate(str.maketrans("OoIl", "0011"))
+            if code in self.by_code:
+                return code
+            near = sorted(c for c in self.by_code if _one_edit(code, c))
+            return " or ".join(near) if 0 < len(near) <= 3 else None
+        close = difflib.get_close_matches(text.lower(), list(self.by_name), n=1, cutoff=0.75)
         return close[0] if close else None
 
     def enabled(self, select: Sequence[Selector] | None, extend_select: Sequence[Selector] = (),
@@ -141,3 +157,15 @@ class RuleRegistry:
             if on >= 0 and on > off:
                 codes.add(rule.code)
         return frozenset(codes)
+
+
+def _one_edit(a: str, b: str) -> bool:
+    """``a`` and ``b`` differ by one substitution, insertion, deletion or swap of neighbours."""
+    if a == b or abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1 and a[diff[0]] == b[diff[1]]
+                                  and a[diff[1]] == b[diff[0]])
+    short, long_ = (a, b) if len(a) < len(b) else (b, a)
+    return any(long_[:i] + long_[i + 1:] == short for i in range(len(long_)))

@@ -53,10 +53,11 @@ def test_missing_path_exits_2(tmp_path):
     assert code == 2 and "nothere.mod: no such file or directory" in err
 
 
-def test_directory_without_rapid_files_warns_and_exits_0(tmp_path):
+def test_directory_without_rapid_files_exits_2_naming_it(tmp_path):
     (tmp_path / "readme.txt").write_text("hello")
     code, out, err = run(".", cwd=tmp_path)
-    assert code == 0 and "no RAPID files found" in err
+    assert code == 2 and "rapidlint: error: .: no RAPID file found" in err
+    assert "All checks passed" not in out
 
 
 def test_bad_config_exits_2_naming_file_and_key(tmp_path):
@@ -113,7 +114,7 @@ def test_output_file_and_statistics(tmp_path):
 
 def test_rule_rules_plugins_and_cell_schema(tmp_path):
     code, out, _ = run("rule", "unused-suppression", cwd=tmp_path)
-    assert code == 0 and out.startswith("RL003 unused-suppression") and "## Why" in out and "Fails" in out
+    assert code == 0 and out.startswith("RL003 unused-suppression") and "\nWhy:\n" in out and "Fails" in out
     code, _, err = run("rule", "RL999", cwd=tmp_path)
     assert code == 2 and "RL999" in err
     code, out, _ = run("rules", cwd=tmp_path)

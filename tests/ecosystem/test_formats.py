@@ -86,7 +86,13 @@ def test_sarif_rules_results_and_locations(project):
             d.location.line, d.location.column, d.location.end_line, d.location.end_column)
         assert d.message in result["message"]["text"]
     assert run["columnKind"] == "unicodeCodePoints"
-    assert run["invocations"] == [{"executionSuccessful": True}]
+    (invocation,) = run["invocations"]
+    assert invocation["executionSuccessful"] is True
+    # the rules that did not run (no cell, no spec) are run metadata: notifications, not results
+    notes = invocation["toolExecutionNotifications"]
+    assert report.not_run and [n["properties"]["input"] for n in notes] == [x.input for x in report.not_run]
+    assert all(n["level"] == "note" and n["descriptor"] == {"id": "RL002"} for n in notes)
+    assert "RL002" not in ids
     # the safe fix of RL110 travels as a SARIF fix
     fixed = [r for r in results if r["ruleId"] == "RL110"]
     assert fixed and fixed[0]["fixes"][0]["artifactChanges"][0]["replacements"][0]["insertedContent"] == {

@@ -89,11 +89,33 @@ def test_validate_path_and_clean_program(root):
     assert ok.clean and not [d for d in ok.diagnostics if d.severity.value in ("error", "warning")]
 
 
+WARNS_ONLY = "MODULE Warn\n  PROC main()\n    VAR num nUnused;\n    WaitTime 1;\n  ENDPROC\nENDMODULE\n"
+
+
+@pytest.mark.parametrize("config", [None, 'fail-on = "warning"'])
+def test_validate_clean_is_the_cli_exit_status(root, config):
+    """`clean` means what `rapidlint check`'s exit status means for the same file and configuration."""
+    import subprocess
+
+    (root / "w").mkdir()
+    (root / "w" / "Warn.mod").write_text(WARNS_ONLY, encoding="utf-8")
+    if config:
+        (root / "w" / "rapidlint.toml").write_text(config + "\n", encoding="utf-8")
+    out = ValidationResult.model_validate(call(root, "validate_rapid", {"path": "w/Warn.mod"}).structured_content)
+    assert out.counts["warning"] >= 1 and out.counts["error"] == 0
+    cli = subprocess.run([sys.executable, "-m", "rapidlint", "check", "w/Warn.mod"], cwd=root, capture_output=True,
+                         timeout=120)
+    assert out.exit_status == cli.returncode == (1 if config else 0)
+    assert out.clean is (cli.returncode == 0)
+    empty = call(root, "validate_rapid", {"path": "cells"})  # a directory without RAPID files: exit 2
+    assert ValidationResult.model_validate(empty.structured_content).exit_status == 2
+
+
 def test_validate_with_cell_runs_the_execution_tier(root):
     program = (root / "seed" / "orange_pyramid.mod").read_text(encoding="utf-8")
     without = ValidationResult.model_validate(call(root, "validate_rapid", {"source": program}).structured_content)
     def skipped_for_cell(out):
-        return [d for d in out.diagnostics if d.code == "RL002" and "needs cell" in d.message]
+        return [m for m in out.not_run if "needs cell" in m]
 
     assert skipped_for_cell(without)  # execution tier skipped: no cell
     result = call(root, "validate_rapid", {"source": program, "cell": "cells/seed.yaml"})

@@ -44,13 +44,18 @@ class Crashes(Rule):
         raise KeyError("no such thing")
 
 
-def test_rule_needing_a_missing_input_is_skipped_with_one_info():
+def test_rule_needing_a_missing_input_is_skipped_and_said_once_as_run_metadata():
     report = lint(PROGRAM, NeedsCell, NeedsCellToo, StopRule)
-    assert codes(report) == ["RL002", "TST201"]
-    info = report.diagnostics[0]
-    assert info.severity is Severity.info
-    assert info.message == 'execution tier skipped (needs cell): pass --cell CELL.yaml (or set cell = "…" in the configuration)'
-    assert "TST301 needs-cell" in info.hint and "TST302" in info.hint
+    assert codes(report) == ["TST201"]  # not a finding: a clean file stays clean
+    (note,) = report.not_run
+    assert note.input == "cell" and note.rules == ("TST301", "TST302")
+    assert note.message == 'execution tier skipped (needs cell): pass --cell CELL.yaml (or set cell = "…" in the configuration)'
+    assert report.to_json()["not_run"] == [{"input": "cell", "message": note.message, "rules": ["TST301", "TST302"]}]
+
+
+def test_ignoring_rl002_drops_the_not_run_note():
+    report = lint(PROGRAM, NeedsCell, StopRule, config=Config(ignore=["RL002"]))
+    assert codes(report) == ["TST201"] and report.not_run == []
 
 
 def test_given_input_runs_the_rule():

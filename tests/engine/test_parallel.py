@@ -58,6 +58,7 @@ def same_report(a, b) -> None:
     assert a.tasks == b.tasks
     assert a.errors == b.errors
     assert a.tracebacks == b.tracebacks
+    assert a.not_run == b.not_run
     assert a.exit_code() == b.exit_code()
 
 
@@ -82,7 +83,7 @@ def test_parallel_report_is_the_sequential_report(tree, always_parallel, jobs):
     shared = Linter(no_plugins=True, verbose=True, jobs=jobs).lint_paths([tree])
     assert always_parallel == [jobs]
     same_report(sequential, shared)
-    found = {d.code for d in sequential.diagnostics}
+    found = {d.code for d in sequential.diagnostics} | ({"RL002"} if sequential.not_run else set())
     # the tree did reach every kind of finding the merge has to handle
     assert {"RL002", "RL003", "RL004", "RL005", "RL006", "RL104", "RL200", "RL254"} <= found, found
 

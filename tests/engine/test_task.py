@@ -197,10 +197,11 @@ def test_missing_path_is_a_usage_error(tmp_path):
         run(tmp_path / "nothing.mod")
 
 
-def test_directory_without_rapid_files_gives_an_empty_report(tmp_path):
+def test_directory_without_rapid_files_is_a_usage_problem(tmp_path):
     write(tmp_path / "readme.md", "# nothing\n")
     report, groups = run(tmp_path)
-    assert report.files == [] and report.diagnostics == [] and report.exit_code() == 0
+    assert report.files == [] and report.diagnostics == []
+    assert report.empty_paths == [str(tmp_path)] and report.exit_code() == 2
 
 
 def test_same_file_twice_is_checked_once(tmp_path):
