@@ -76,6 +76,7 @@ class NameFinding:
     message: str
     hint: str | None = None
     related: tuple = ()
+    assumed: str | None = None  # what an assumed signal is taken to be ("digital output (signaldo)")
 
 
 @dataclass(eq=False)
@@ -150,7 +151,37 @@ def name_findings(tctx: "TaskContext") -> NameFindings:
         n = counts[key]
         if n > 1:
             finding.message += f" ({n} uses)"
+    _one_signal_assumption(out, counts)
     return out
+
+
+# How many assumed signals one finding names in its message, and points at as related locations.
+_LISTED_SIGNALS = 12
+_RELATED_SIGNALS = 20
+
+
+def _one_signal_assumption(out: NameFindings, counts: dict[tuple[str, str], int]) -> None:
+    """The signals assumed to come from an absent EIO.cfg, said in one finding per task (at the first one).
+
+    Each is expected and harmless (a program uses its cell's signals), so one line per signal drowned the real
+    findings (770 of 1 021 infos on the corpus); the list keeps every name, the related locations the first uses.
+    """
+    assumed = [f for f in out.findings if f.code == UNKNOWN_SIGNAL and f.assumed is not None]
+    if len(assumed) < 2:
+        return
+    first = assumed[0]
+    parts = []
+    for f in assumed[:_LISTED_SIGNALS]:
+        n = counts.get((f.code, f.ref.key), 1)
+        parts.append(f"`{f.ref.name.text}` ({f.assumed}{f', {n} uses' if n > 1 else ''})")
+    more = len(assumed) - _LISTED_SIGNALS
+    listed = ", ".join(parts) + (f" and {more} more" if more > 0 else "")
+    first.message = (f"{len(assumed)} names are not declared in the program; assumed to be signals of the "
+                     f"controller's I/O configuration (EIO.cfg), which was not given: {listed}")
+    first.related = tuple((f"first use of `{f.ref.name.text}`", f.ref.name.span, f.ref.file)
+                          for f in assumed[1:1 + _RELATED_SIGNALS])
+    drop = {id(f) for f in assumed[1:]}
+    out.findings = [f for f in out.findings if id(f) not in drop]
 
 
 def _categorise(ref: Ref, table: TaskSymbols, catalog: Any, cell: Any, callees: dict[int, Any]) -> _Unknown:
@@ -217,7 +248,7 @@ def _completeness(tctx: "TaskContext", table: TaskSymbols, unknowns: list[_Unkno
         or (tctx.has("cell") and tctx.inputs.get("cell") is not None)))
     reasons: list[str] = []
     if setting == "no":
-        reasons.append("the configuration says the task is not complete (task-complete = \"no\")")
+        reasons.append(f"the configuration says the task is not complete (rules.{OPTIONS_RULE}: task-complete = \"no\")")
     referenced = {u.ref.key for u in unknowns}
     module_keys = set(table.modules)
     external_modules = sorted(e for e in table.externals if e not in module_keys and e not in referenced
@@ -303,7 +334,8 @@ def _verdict(u: _Unknown, table: TaskSymbols, c: Completeness, suggest: "_Sugges
                            f"`{text}` is not declared in the program; assumed to be {article} {what} of the "
                            f"controller's I/O configuration (EIO.cfg), which was not given",
                            "Give the I/O configuration (--io EIO.cfg, or io = \"…\" in the configuration) or a cell "
-                           "description to check signal names and kinds.")
+                           "description to check signal names and kinds.",
+                           assumed=f"signal{kind}" if kind else "kind unknown")
     if cat == "configured":
         return NameFinding(ASSUMED_EXTERNAL, ref, "info",
                            f"`{text}` is not declared in the program; assumed to be a {u.detail}",
@@ -329,7 +361,8 @@ def _verdict(u: _Unknown, table: TaskSymbols, c: Completeness, suggest: "_Sugges
     if c.reasons:
         why = f"The task looks incomplete: {_reasons(c)}."
     else:
-        why = "Nothing shows that the task is complete (give a task spec or cell, or set task-complete = \"yes\")."
+        why = ("Nothing shows that the task is complete (give a task spec or cell, or set task-complete = \"yes\" "
+               f"under [tool.rapidlint.rules.{OPTIONS_RULE}], or [rules.{OPTIONS_RULE}] in rapidlint.toml).")
     fix = f"List it in external = [...] in the configuration if it is defined on the controller; otherwise declare it."
     return NameFinding(ASSUMED_EXTERNAL, ref, "warning",
                        f"`{text}` is not declared in this task; assumed to be {what} of a module that is not given",

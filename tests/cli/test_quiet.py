@@ -114,3 +114,25 @@ def test_rule_documentation_is_plain_text_with_the_summary_once(tmp_path):
 def test_unknown_rule_message(tmp_path, text, said):
     code, _, err = run("rule", text, cwd=tmp_path)
     assert code == 2 and said in err and "rule rule" not in err and "RL398" not in err
+
+
+def test_rl204_hint_names_a_place_the_configuration_accepts(tmp_path):
+    """The hint says where task-complete goes; written there, the configuration accepts it and it takes effect."""
+    import re
+
+    from rapidlint.rules.semantic.rl204_assumed_external_name import AssumedExternalName
+
+    (tmp_path / "m.mod").write_text(AssumedExternalName.examples_fail[0])  # one name missing, nothing else
+    code, out, _ = run("m.mod", "--output-format", "json", "--select", "RL2", cwd=tmp_path)
+    hints = [d["hint"] for d in json.loads(out)["diagnostics"] if d["code"] == "RL204"]
+    assert code == 0 and hints and all("task-complete" in h for h in hints)
+    m = re.search(r'set (task-complete = "yes") under \[(tool\.rapidlint\.rules\.[\w-]+)\], or \[(rules\.[\w-]+)\] '
+                  r'in rapidlint\.toml', hints[0])
+    assert m, hints[0]
+    (tmp_path / "pyproject.toml").write_text(f"[{m.group(2)}]\n{m.group(1)}\n")
+    code, out, err = run("m.mod", "--output-format", "json", "--select", "RL2", cwd=tmp_path)
+    assert code == 1 and "RL204" not in {d["code"] for d in json.loads(out)["diagnostics"]}, err
+    (tmp_path / "pyproject.toml").unlink()
+    (tmp_path / "rapidlint.toml").write_text(f"[{m.group(3)}]\n{m.group(1)}\n")
+    code, out, err = run("m.mod", "--output-format", "json", "--select", "RL2", cwd=tmp_path)
+    assert code == 1 and "RL202" in {d["code"] for d in json.loads(out)["diagnostics"]}, err

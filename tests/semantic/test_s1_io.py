@@ -45,8 +45,23 @@ def test_unknown_signal_is_error_with_io_and_info_without(io):
     assert [(c, s, line) for c, s, line, *_ in with_io] == [("RL220", "error", 3)]
     assert "doGripper" in with_io[0][4]
     without = findings(text)
-    assert [(c, s) for c, s, *_ in without] == [("RL220", "info"), ("RL220", "info")]
-    assert "digital output (signaldo)" in without[0][3] and "digital input (signaldi)" in without[1][3]
+    assert [(c, s) for c, s, *_ in without] == [("RL220", "info")]
+    assert "`doGriper` (signaldo), `diPart` (signaldi)" in without[0][3]
+
+
+def test_assumed_signals_are_one_finding_per_task_listing_them():
+    """Without an I/O configuration every signal is an assumption: one info names them all, at the first use."""
+    text = module("    SetDO doGriper, 1;\n    WaitDI diPart, 1;\n    SetDO doGriper, 0;\n    x := AInput(aiLevel);\n",
+                  decls="  VAR num x;\n")
+    report = lint_source(text, path="prog.mod", config=Config(select=["RL220"]))
+    (d,) = report.diagnostics
+    assert (d.code, d.severity.value, d.location.line) == ("RL220", "info", 4)
+    assert d.message.startswith("3 names are not declared in the program; assumed to be signals of the controller")
+    assert "`doGriper` (signaldo, 2 uses), `diPart` (signaldi), `aiLevel` (signalai)" in d.message
+    assert [(r.message, r.location.line) for r in d.related] == [("first use of `diPart`", 5),
+                                                                  ("first use of `aiLevel`", 7)]
+    one = lint_source(module("    SetDO doGriper, 1;\n"), path="prog.mod", config=Config(select=["RL220"]))
+    assert one.diagnostics[0].message.startswith("`doGriper` is not declared in the program; assumed to be a digital")
 
 
 def test_kind_mismatch_from_configuration(io):
