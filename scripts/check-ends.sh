@@ -12,13 +12,13 @@
 #         and the execution tier on the seed cell (RL310 at release). Catches package data missing from the wheel.
 #
 # Environment: CHECK_ENDS_DIR (default: a new temporary directory) holds the venvs, logs and the wheel;
-# PYTHON (default python3) makes the venvs; PYTEST_ARGS (default "-q -p no:randomly") go to pytest.
+# PYTHON (default python3) makes the venvs; PYTEST_ARGS (default "-p no:randomly -rfE") go to pytest.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 REPO=$(pwd)
 PYTHON=${PYTHON:-python3}
 WORK=${CHECK_ENDS_DIR:-$(mktemp -d -t rapidlint-ends.XXXXXX)}
-PYTEST_ARGS=${PYTEST_ARGS:-"-q -p no:randomly"}
+PYTEST_ARGS=${PYTEST_ARGS:-"-p no:randomly -rfE"}
 mkdir -p "$WORK"
 steps=("$@")
 [ ${#steps[@]} -eq 0 ] && steps=(floors newest wheel)
@@ -35,7 +35,8 @@ suite() {  # suite NAME VENV: run the tests, keep the log, print the summary lin
   # shellcheck disable=SC2086
   (cd "$REPO" && "$2/bin/python" -m pytest $PYTEST_ARGS) >"$log" 2>&1
   local rc=$?
-  say "$1: pytest exit $rc: $(grep -E '(passed|failed|error)' "$log" | tail -1)"
+  say "$1: pytest exit $rc: $(grep -E '[0-9]+ (passed|failed)' "$log" | tail -1)"
+  grep -E '^(FAILED|ERROR) ' "$log" | sed 's/^/check-ends:   /' >&2
   "$2/bin/python" -m pip freeze --exclude-editable >"$WORK/$1-freeze.txt"
   return $rc
 }
@@ -57,7 +58,9 @@ for step in "${steps[@]}"; do
       if [ $missing -eq 1 ]; then status=1; continue; fi
       if ! "$WORK/floors/bin/python" -m pip install --quiet -c "$WORK/floors.txt" -e "$REPO[all]" \
           >"$WORK/floors-install.log" 2>&1; then
-        say "floors: the floors cannot be installed together (see $WORK/floors-install.log)"; status=1; continue
+        say "floors: the floors cannot be installed together (see $WORK/floors-install.log):"
+        grep -E "^ERROR|requires|depends on" "$WORK/floors-install.log" | head -20 >&2
+        status=1; continue
       fi
       suite floors "$WORK/floors" || status=1
       ;;
