@@ -110,6 +110,8 @@ class _Recovery:
         self.lines = source.lines
         self.problems: list[SyntaxProblem] = []
         self.in_try = False
+        self.glued: set[int] = set()  # offsets where a pasted MODULE header was split off the word before it
+        self.lost_spans: list[tuple[int, int]] = []  # text that recovery skipped, in file order
         self.spelling = {name: f"`{literal}`" for literal, name in parser.punct_types.items()}
 
     # -- reporting --------------------------------------------------------------------------------------------
@@ -130,8 +132,25 @@ class _Recovery:
         i = 0
         n = len(tokens)
         line_of = self.line
+        # Routine names the file declares: `try "init";` calls a user PROC named try, it is not TRY/CATCH.
+        routines = {tokens[k + 1].value.upper() for k in range(n - 1)
+                    if tokens[k].type in ROUTINE_START and tokens[k + 1].type == "NAME"}
         while i < n:
             tok = tokens[i]
+            if tok.type == "NAME" and self.glued_module(tokens, i):
+                cut = tok.start_pos + len(tok.value) - len("MODULE")
+                head, module_tok = tok.value[:-len("MODULE")], Tok("MODULE", tok.value[-len("MODULE"):], cut, tok.end_pos)
+                name = tokens[i + 1]
+                self.report(P.UNEXPECTED_TOKEN, f"`MODULE {name.value}` starts in the middle of line "
+                            f"{line_of(tok.start_pos)}, glued to `{head}`: the text of a second module was pasted "
+                            "into this one", tok.start_pos, name.end_pos,
+                            f"put module {name.value} in a file of its own, and restore the text it cut in two "
+                            "(the rest follows its ENDMODULE)")
+                self.glued.add(cut)
+                out.append(Tok("NAME", head, tok.start_pos, cut))
+                out.append(module_tok)
+                i += 1
+                continue
             first_on_line = not out or line_of(out[-1].end_pos) != line_of(tok.start_pos)
             nxt = tokens[i + 1] if i + 1 < n else None
             # `//` comment: drop the rest of the line.
@@ -164,7 +183,8 @@ class _Recovery:
                 i = j
                 continue
             # TRY / CATCH / ON ERROR: report, drop the keyword line, keep the statements inside.
-            if first_on_line and tok.type == "NAME" and tok.value.upper() in FOREIGN_ERROR_WORDS:
+            if (first_on_line and tok.type == "NAME" and tok.value.upper() in FOREIGN_ERROR_WORDS
+                    and not self.is_call(tokens, i, routines)):
                 word = tok.value.upper()
                 if word == "THROW":
                     j = i
@@ -220,6 +240,60 @@ class _Recovery:
             out.append(tok)
             i += 1
         return out
+
+    def is_call(self, tokens: list[Tok], i: int, routines: set[str]) -> bool:
+        """Whether the word at ``tokens[i]`` (TRY, CATCH, …) is a call of a procedure of that name: one the file
+        declares, or one written as RAPID calls are — followed on its line by an argument or by `;`."""
+        word = tokens[i].value.upper()
+        if i + 1 >= len(tokens):
+            return False
+        nxt = tokens[i + 1]
+        if self.line(nxt.start_pos) != self.line(tokens[i].end_pos):
+            return False  # alone on its line: `TRY`, `CATCH`, `FINALLY` of another language
+        if word in routines and nxt.type not in ("LBRACE", "COLON"):
+            return True
+        if word == "THROW":
+            return False
+        if nxt.type in ("STRING", "NUMBER", "BACKSLASH", "SEMICOLON"):
+            return True
+        after = tokens[i + 2] if i + 2 < len(tokens) else None
+        return nxt.type == "NAME" and after is not None and after.type in ("SEMICOLON", "COMMA", "BACKSLASH")
+
+    def glued_module(self, tokens: list[Tok], i: int) -> bool:
+        """A name that ends in MODULE followed on its line by a lone name (`ERR_XMODULE Other`): a module header
+        pasted at the cursor in the middle of a line, glued to the word before it."""
+        tok = tokens[i]
+        if len(tok.value) <= len("MODULE") or not tok.value.upper().endswith("MODULE") or i + 1 >= len(tokens):
+            return False
+        name = tokens[i + 1]
+        line = self.line(tok.start_pos)
+        if name.type != "NAME" or self.line(name.start_pos) != line:
+            return False
+        after = tokens[i + 2] if i + 2 < len(tokens) else None
+        return after is None or self.line(after.start_pos) != line or after.type == "LPAR"
+
+    def stale_tail(self, tokens: list[Tok]) -> list[Tok]:
+        """Drop, and report once, what follows the ENDMODULE of the file's last module when it holds no module
+        of its own: the end of an older version of the file left behind by an editor, or the rest of a module
+        that a pasted module cut in two."""
+        last_module = max((k for k, t in enumerate(tokens) if t.type == "MODULE"), default=None)
+        if last_module is None:
+            return tokens
+        end = next((k for k in range(last_module + 1, len(tokens)) if tokens[k].type == "ENDMODULE"), None)
+        if end is None or end + 1 >= len(tokens):
+            return tokens
+        first, last = tokens[end + 1], tokens[-1]
+        a, b = self.line(first.start_pos), self.line(last.end_pos)
+        where = f"line {a}" if a == b else f"lines {a}-{b}"
+        if self.glued:
+            why = "the rest of the module that the pasted module cut in two"
+        else:
+            why = "left over after the module's end, as when an editor saves over a longer file"
+        self.report(P.UNEXPECTED_TOKEN, f"text after ENDMODULE (line {self.line(tokens[end].start_pos)}): "
+                    f"{where} are {why}", first.start_pos, first.end_pos,
+                    "delete everything after ENDMODULE, or move what is still needed inside the module",
+                    (tokens[end].end_pos, len(self.source.text), "\n"), "Delete the text after ENDMODULE")
+        return tokens[:end + 1]
 
     # -- cutting the file into pieces -----------------------------------------------------------------------
     def chunks(self, tokens: list[Tok]) -> list[_Chunk]:
@@ -614,11 +688,12 @@ def recover(parser, source: SourceFile):
 
     rec = _Recovery(parser, source)
     parser.builder.begin(source.lines)
-    tokens = rec.prefilter(list(parser.tokens(source.text)))
+    tokens = rec.stale_tail(rec.prefilter(list(parser.tokens(source.text))))
     modules: list[ast.Module] = []
     current: ast.Module | None = None
     orphans: list = []
-    for chunk in rec.chunks(tokens):
+    chunks = rec.chunks(tokens)
+    for k, chunk in enumerate(chunks):
         if chunk.kind == "endmodule":
             tok = chunk.tokens[0]
             if current is None:
@@ -629,12 +704,19 @@ def recover(parser, source: SourceFile):
                 current.has_end = True
                 current = None
             continue
-        if chunk.kind == "module_open" and current is not None:
+        if chunk.kind == "module_open" and current is not None and chunk.tokens[0].start_pos not in rec.glued:
             rec.report(P.UNCLOSED_BLOCK, f"MODULE {current.name.text} has no ENDMODULE",
                        current.name.span.start, current.name.span.end, "close each module with ENDMODULE")
             current = None
         before = len(rec.problems)
         result, errors = rec.parse_chunk(chunk)
+        nxt = chunks[k + 1].tokens[0] if k + 1 < len(chunks) else None
+        if nxt is not None and nxt.start_pos in rec.glued:
+            # The pasted module cut this piece off: its unfinished end is the paste, reported once already.
+            cut_line = rec.line(nxt.start_pos)
+            rec.problems[before:] = [p for p in rec.problems[before:] if p.kind != P.UNCLOSED_BLOCK
+                                     and p.span.line < cut_line]
+            errors = max(errors, 1)
         if chunk.kind == "module_open":
             if isinstance(result, ast.Module):
                 current = result

@@ -14,6 +14,10 @@ NOT_RAPID = {
     "RobotExMachina__Machina.NET/src/Machina/Resources/DriverModules/ABB/Machina_ABB_Monitor.mod": 1,
     # Same template mechanism: `{{HOSTNAME}}` and `{{PORT}}` on lines 61-62.
     "RobotExMachina__Machina.NET/src/Machina/Resources/DriverModules/ABB/machina_abb_driver.mod": 2,
+    # Damaged in the repository: module RNL_E_MainManager was pasted into line 10 of a copy of RNL_B_try.mod, in
+    # the middle of `IF errno=ERR_REFUNKDAT`; the rest of RNL_B_try follows its ENDMODULE (line 59), ending in
+    # `ENDMODULEs`. Two defects, two findings: the paste and the tail.
+    "byte-motion__RNL_RAPIDLibrary/INSTALLED_RAPID/RNL_E_MainManager.mod": 2,
 }
 
 
@@ -27,8 +31,9 @@ def test_every_corpus_file_parses(corpus_dir) -> None:
     broken = {}
     for path in files:
         result = parse(SourceFile.read(path))
-        if result.problems:
-            broken[str(path.relative_to(corpus_dir))] = [(p.span.line, p.message) for p in result.problems]
+        rel = str(path.relative_to(corpus_dir))
+        if result.problems and len(result.problems) != NOT_RAPID.get(rel):
+            broken[rel] = [(p.span.line, p.message) for p in result.problems]
     assert broken == {}
 
 
