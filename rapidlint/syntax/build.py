@@ -338,7 +338,8 @@ class AstBuilder:
 
     # -- parameters ----------------------------------------------------------------------------------------
     def param_dims(self, c):
-        out = _Dims(x for x in c if isinstance(x, Tok) and x.type == "STAR")
+        out = _Dims(x if x.type == "STAR" else self._placeholder(x)
+                    for x in c if isinstance(x, Tok) and x.type in ("STAR", "PLACEHOLDER"))
         out.span = self._span(c)
         return out
 
