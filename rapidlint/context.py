@@ -88,6 +88,27 @@ class ParsedFile:
             return bool(found) and all(r.syntax_errors == 0 for r in found)
         return routine.syntax_errors == 0
 
+    def in_lost_text(self, span: ast.Span | None) -> bool:
+        """Whether ``span`` overlaps text that error recovery skipped (see :attr:`ast.Program.lost`)."""
+        lost = self.program.lost
+        if not lost or span is None:
+            return False
+        i = bisect.bisect_right(lost, (span.start, float("inf"))) - 1
+        if i >= 0 and lost[i][1] > span.start:
+            return True
+        return i + 1 < len(lost) and lost[i + 1][0] < max(span.end, span.start + 1)
+
+    @cached_property
+    def lost_names(self) -> frozenset[str]:
+        """The names (lower case) written in the text error recovery skipped: a declaration may be among them."""
+        if not self.program.lost:
+            return frozenset()
+        from rapidlint.syntax.lexer import tokenize
+
+        text = self.source.text
+        return frozenset(t.value.lower() for a, b in self.program.lost for t in tokenize(text, {}, a, b)
+                         if t.type == "NAME")
+
     @cached_property
     def _routine_starts(self) -> tuple[list[int], list[ast.Routine]]:
         routines = sorted(self.routines, key=lambda r: r.span.start)

@@ -596,9 +596,11 @@ class _Run:
         routine = file.routine_at(v.span.start) if v.span is not None else None
         if routine_name is None and routine is not None:
             routine_name = routine.name.text
-        if (rule_cls.tier.order > Tier.structural.order and routine is not None and routine.syntax_errors
-                and file.problems):
-            return None  # a consequence of the syntax error in this routine
+        if rule_cls.tier.order > Tier.structural.order and file.problems:
+            if file.in_lost_text(v.span):
+                return None  # about text that error recovery skipped: the syntax finding covers it
+            if routine is not None and routine.syntax_errors and not rule_cls.partial_routines:
+                return None  # a verdict on the whole routine, which the skipped text could change
         fix = _locate_fix(v.fix, file) if v.fix is not None else None
         related = tuple(
             Related(message=message, location=(rfile or tctx.file_of(span) or file).location(span))

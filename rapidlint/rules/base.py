@@ -96,6 +96,11 @@ class Rule:
         default_enabled: False for opinionated rules left out of the default selection; any selector that
             matches them (code, name, prefix or ``ALL`` in ``select`` / ``extend_select``) turns them on.
         fixable: whether the rule can offer a :class:`~rapidlint.diagnostics.Fix` (documentation only).
+        partial_routines: whether the rule's findings stay true in a routine that lost text to a syntax error,
+            because it judges each statement or declaration on its own (an unknown instruction, a bad argument).
+            The engine then keeps its findings in such a routine, except inside the skipped text. False (the
+            default) for rules that reason about the whole routine — unused data, unreachable code, a FUNC's
+            RETURN, the simulation — whose verdict the lost text could change.
     """
 
     code: ClassVar[str]
@@ -110,6 +115,7 @@ class Rule:
     config_model: ClassVar[type[BaseModel] | None] = None
     default_enabled: ClassVar[bool] = True
     fixable: ClassVar[bool] = False
+    partial_routines: ClassVar[bool] = False
 
     def check(self, ctx: "RuleContext") -> Iterable["Violation"]:
         """Yield the violations found in ``ctx.file`` (file scope) or ``ctx.task`` (task scope)."""

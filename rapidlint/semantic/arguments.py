@@ -152,9 +152,10 @@ def _catalog_signature(routine: Any) -> Signature:
 
 
 def user_signature(routine: ast.Routine) -> Signature:
-    """The signature of a user PROC/FUNC/TRAP. Editor placeholders (``<PAR>``) make the list untrusted."""
+    """The signature of a user PROC/FUNC/TRAP. Editor placeholders (``<PAR>``) make the list untrusted, and so do
+    a broken parameter (recovery reads it as a placeholder) and a routine whose header could not be read."""
     slots = []
-    trusted = routine.syntax_errors == 0
+    trusted = routine.header_ok
     for i, group in enumerate(routine.params):
         params = []
         for p in group.alternatives:

@@ -122,8 +122,8 @@ def name_findings(tctx: "TaskContext") -> NameFindings:
     callees: dict[int, Any] = {}
     unknowns: list[_Unknown] = []
     for ref in refs.unresolved:
-        if ref.damaged:
-            continue
+        if ref.damaged and ref.key in ref.file.lost_names:
+            continue  # its declaration may be in the text that error recovery skipped
         unknowns.append(_categorise(ref, table, catalog, cell, callees))
     completeness = _completeness(tctx, table, unknowns)
     out = NameFindings(completeness)

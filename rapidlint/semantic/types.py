@@ -637,8 +637,8 @@ class _Checker:
             self.where.decl = None
             self.declaration(d)
         self.where.decl = None
-        if r.syntax_errors:
-            return  # a damaged body: statements may be missing, so body checks would mislead
+        # A routine damaged by a syntax error is checked too: what recovery skipped is not in the tree, names it
+        # declared are UNKNOWN (compatible with everything), and the engine drops findings in the skipped text.
         self._routine_declaration_order(r)
         self.statements(r.body, 0)
         for h in r.handlers:

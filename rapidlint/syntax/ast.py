@@ -450,6 +450,7 @@ class Routine(Node):
     end_keyword: str
     span: Span
     syntax_errors: int = 0  # statements lost to syntax errors inside this routine
+    header_ok: bool = True  # False for a routine recovery could not read at all (only its name and kind are known)
 
     def handler(self, kind: str) -> Handler | None:
         for h in self.handlers:
@@ -503,6 +504,9 @@ class Program:
     # Names, strings and placeholders as the parser built them (in the order it built them), so rules about
     # them need no walk; a damaged file's list may also hold leaves of statements that recovery skipped.
     leaves: dict | None = field(default=None, repr=False)
+    # (start, end) offsets of the text error recovery skipped, in file order (empty for a file that parsed): the
+    # tiers after the structural one report nothing there, and a name it mentions may be declared there.
+    lost: list = field(default_factory=list, repr=False)
 
     def nodes(self, *types: type) -> list[Node]:
         """Every node of the given types in source order; the tree is walked once per program, then indexed."""

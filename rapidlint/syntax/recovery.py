@@ -35,7 +35,10 @@ ROUTINE_END = {"ENDPROC": "PROC", "ENDFUNC": "FUNC", "ENDTRAP": "TRAP"}
 BLOCK_OPEN = {"IF": "ENDIF", "FOR": "ENDFOR", "WHILE": "ENDWHILE", "TEST": "ENDTEST", "RECORD": "ENDRECORD"}
 BLOCK_END = {"ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "ENDRECORD"}
 # Tokens after which the parser stands between two statements: snapshots are taken there.
-SYNC_AFTER = {"SEMICOLON", "THEN", "DO", "ELSE", "ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "COLON"}
+SYNC_AFTER = {"SEMICOLON", "THEN", "DO", "ELSE", "ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "COLON", "ENDRECORD"}
+# Tokens that start a module item: recovery can go back to them to skip a whole broken RECORD.
+BRACE_CLOSER = {"IF": "ENDIF", "ELSEIF": "ENDIF", "WHILE": "ENDWHILE", "FOR": "ENDFOR"}
+ITEM_START = {"RECORD", "ALIAS", "LOCAL", "TASK", "VAR", "PERS", "CONST"}
 # Tokens that start a statement or a clause: panic-mode skipping stops before them when they begin a line.
 LINE_SYNC = {
     "IF", "ELSEIF", "ELSE", "ENDIF", "FOR", "ENDFOR", "WHILE", "ENDWHILE", "TEST", "CASE", "DEFAULT", "ENDTEST",
@@ -97,6 +100,15 @@ def _expected_order(term: str) -> tuple[int, str]:
     return priority.get(term, 5), term
 
 
+class _Retokenized(Exception):
+    """A repair that changes the tokens of a piece: parse it again with ``tokens``, reporting ``problems``."""
+
+    def __init__(self, tokens: list[Tok], problems: list[SyntaxProblem]) -> None:
+        super().__init__("parse the piece again")
+        self.tokens = tokens
+        self.problems = problems
+
+
 @dataclass(slots=True)
 class _Chunk:
     kind: str  # 'module_open', 'module_items', 'routine_chunk', 'endmodule'
@@ -111,6 +123,8 @@ class _Recovery:
         self.problems: list[SyntaxProblem] = []
         self.in_try = False
         self.glued: set[int] = set()  # offsets where a pasted MODULE header was split off the word before it
+        self.reported: list[SyntaxProblem] = []  # findings of the repairs that made a piece be parsed again
+        self.sync_here = False  # a repair left the parser between two statements
         self.lost_spans: list[tuple[int, int]] = []  # text that recovery skipped, in file order
         self.spelling = {name: f"`{literal}`" for literal, name in parser.punct_types.items()}
 
@@ -337,7 +351,25 @@ class _Recovery:
 
     # -- parsing one piece with recovery --------------------------------------------------------------------
     def parse_chunk(self, chunk: _Chunk):
+        """Parse one piece; when a repair needs different tokens (`ELSE IF` read as ELSEIF), parse it again with
+        them, keeping only the findings of the last pass."""
+        problems_at, lost_at = len(self.problems), len(self.lost_spans)
+        self.reported = []
+        for _ in range(20):
+            try:
+                return self._parse_chunk(chunk)
+            except _Retokenized as again:
+                del self.problems[problems_at:]
+                del self.lost_spans[lost_at:]
+                self.reported.extend(again.problems)
+                chunk = _Chunk(chunk.kind, again.tokens)
+        return self._parse_chunk(chunk)
+
+    def _parse_chunk(self, chunk: _Chunk):
         tokens = chunk.tokens
+        for problem in self.reported:
+            if len(self.problems) < MAX_PROBLEMS_PER_FILE:
+                self.problems.append(problem)
         tables = self.parser.tables
         driver = Driver(tables, chunk.kind)
         checkpoint = (driver.copy(), 0)
@@ -345,16 +377,25 @@ class _Recovery:
         quiet_until = -1  # errors before this token index belong to a statement already reported
         errors = 0
         self.lost = 0
+        self.braces: list[str] = []  # closers of the blocks opened with `{`
+        self.brace_reported = False
+        self.item_points: dict[int, Driver] = {0: checkpoint[0]}  # module items' starts (RECORD, ALIAS, data)
+        self.params = self.parameter_range(tokens) if chunk.kind == "routine_chunk" else None
+        self.param_points: dict[int, Driver] = {}
         while i < n:
             tok = tokens[i]
+            if self.params is not None and self.params[0] <= i - 1 < self.params[1] and \
+                    tokens[i - 1].type in ("LPAR", "COMMA", "BACKSLASH", "VBAR"):
+                self.param_points[i] = driver.copy()
             try:
                 driver.feed(tok)
             except ParseFailure as failure:
                 errors += 1
                 if errors > 200:
                     break
+                self.sync_here = False
                 i, driver, quiet_until = self.recover_token(tokens, i, driver, failure, checkpoint, quiet_until)
-                if i <= checkpoint[1]:
+                if i <= checkpoint[1] or self.sync_here:
                     checkpoint = (driver.copy(), i)
                 continue
             i += 1
@@ -362,9 +403,12 @@ class _Recovery:
                     tok.type in ("RPAR", "NAME") and i < n and self.line(tokens[i].start_pos) != self.line(tok.end_pos)
                     and not driver.expected() & {"SEMICOLON", "COMMA"}):
                 checkpoint = (driver.copy(), i)
+                if i < n and tokens[i].type in ITEM_START:
+                    self.item_points[i] = checkpoint[0]
         result = self.finish_chunk(chunk, driver, tokens)
         if result is None:
             self.lost = max(self.lost, 1)
+            self.mark_lost(tokens, 0, n)
         # A routine counts as damaged only when text was skipped; a repaired `==` or an inserted `;` loses nothing.
         return result, self.lost
 
@@ -480,11 +524,18 @@ class _Recovery:
             note(P.BAD_CHARACTER, f"unexpected character `{tok.value}`", tok.start_pos, tok.end_pos,
                  "this character has no meaning in RAPID outside strings and comments")
             self.lost += 1
+            self.mark_lost(tokens, i, i + 1)
             # Whatever else goes wrong in this statement follows from the bad character.
             j = i
             while j < len(tokens) and tokens[j].type != "SEMICOLON":
                 j += 1
             return i + 1, driver, max(quiet_until, j + 1)
+
+        # `IF cond {` … `}`: a brace block is one defect, repaired as THEN … ENDIF (DO … ENDWHILE/ENDFOR)
+        if tok.type in ("LBRACE", "RBRACE") or self.brace_at(tokens, checkpoint[1], i) is not None:
+            repaired = self.brace_block(tokens, i, driver, checkpoint, note)
+            if repaired is not None:
+                return repaired[0], repaired[1], quiet_until
 
         # 2. insertions
         new_line = prev is not None and self.line(prev.end_pos) != self.line(tok.start_pos)
@@ -525,14 +576,47 @@ class _Recovery:
                 opener = self.open_block(tokens, i, cand)
                 where = opener or tok
                 hint = f"add {cand} where the {cand[3:]} block ends"
-                if opener is not None and opener.type == "IF":
-                    k = tokens.index(opener)
-                    if any(a.type == "ELSE" and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos)
-                           for a, b in zip(tokens[k:i], tokens[k + 1:i])):
-                        hint = "`ELSE IF` opens a second IF that needs its own ENDIF: write ELSEIF"
-                note(P.UNCLOSED_BLOCK, f"{cand[3:]} is not closed: expected {cand} before {describe(tok)} on line "
-                     f"{self.line(tok.start_pos)}", where.start_pos, where.end_pos, hint)
+                else_if = self.else_if(tokens, opener, i) if opener is not None and opener.type == "IF" else None
+                if else_if is not None:
+                    # The defect is the `ELSE IF` line, not the IF that it leaves open: report it there and read
+                    # the piece again with ELSEIF, so the statements after the IF stay where they were written.
+                    a, b = else_if
+                    problem = SyntaxProblem(
+                        P.UNCLOSED_BLOCK, "`ELSE IF` opens a nested IF that is never closed: RAPID writes ELSEIF "
+                        "as one word", self.span(a.start_pos, b.end_pos),
+                        "write ELSEIF (one word); `ELSE IF` would need its own ENDIF", None,
+                        (a.start_pos, b.end_pos, "ELSEIF"), "Replace `ELSE IF` with `ELSEIF`")
+                    k = tokens.index(a)
+                    merged = tokens[:k] + [Tok("ELSEIF", "ELSEIF", a.start_pos, b.end_pos)] + tokens[k + 2:]
+                    raise _Retokenized(merged, [problem] if loud else [])
+                else:
+                    note(P.UNCLOSED_BLOCK, f"{cand[3:]} is not closed: expected {cand} before {describe(tok)} on "
+                         f"line {self.line(tok.start_pos)}", where.start_pos, where.end_pos, hint)
             return i + 1, probe, max(quiet_until, i + 1) if cand not in ("SEMICOLON",) else quiet_until
+
+        # a broken parameter: one finding, the parameter becomes a placeholder and the header goes on
+        if self.params is not None and self.params[0] < i <= self.params[1]:
+            repaired = self.broken_parameter(tokens, i, failure, note)
+            if repaired is not None:
+                return repaired
+
+        # `RECORD name` `ENDRECORD`: a record needs a component; the whole definition is one unit
+        if tok.type == "ENDRECORD":
+            opener = self.open_block(tokens, i, "ENDRECORD")
+            if opener is not None:
+                k = tokens.index(opener)
+                k = k - 1 if k and tokens[k - 1].type == "LOCAL" else k
+                point = self.item_points.get(k)
+                if point is not None:
+                    name = tokens[k + 2].value if k + 2 < len(tokens) and tokens[k + 2].type == "NAME" else \
+                        (tokens[k + 1].value if tokens[k + 1].type == "NAME" else "")
+                    note(P.UNEXPECTED_TOKEN, f"RECORD {name} has no components".replace("  ", " "),
+                         opener.start_pos, opener.end_pos, "declare at least one component (`num x;`) before "
+                         "ENDRECORD, or delete the RECORD")
+                    self.lost += 1
+                    self.mark_lost(tokens, k, i + 1)
+                    self.sync_here = True
+                    return i + 1, point.copy(), i + 1
 
         # 3. stray block ends
         if tok.type in BLOCK_END or tok.type in ROUTINE_END:
@@ -547,6 +631,7 @@ class _Recovery:
                     return i + 1, driver, quiet_until
             opener = tok.type[3:]
             self.lost += 1
+            self.mark_lost(tokens, i, i + 1)
             note(P.UNMATCHED_END, f"{tok.value} without an open {opener}", tok.start_pos, tok.end_pos,
                  f"remove it, or add the {opener} it should close")
             return i + 1, driver, quiet_until
@@ -651,11 +736,12 @@ class _Recovery:
                 j += 1
                 break
             if t.type in ("THEN", "DO") and head is not None and head.type in ("IF", "ELSEIF", "WHILE", "FOR"):
-                synthetic = self.synthetic_header(head, t)
+                synthetic = self.synthetic_header(head, t, tokens[start + 1] if start + 1 < n else None)
                 probe = driver.copy()
                 try:
                     for s in synthetic:
                         probe.feed(s)
+                    self.mark_lost(tokens, min(start, i), j + 1)
                     return j + 1, probe, j + 1
                 except ParseFailure:
                     pass
@@ -666,19 +752,208 @@ class _Recovery:
             j += 1
         if j == i:  # always make progress
             j = i + 1
-        return j, driver, j
+        self.mark_lost(tokens, min(start, i), j)
+        return j, self.declaration_stub(tokens, start, j, driver), j
+
+    # -- units repaired whole: brace blocks, parameters ------------------------------------------------------
+    def else_if(self, tokens: list[Tok], opener: Tok, i: int) -> tuple[Tok, Tok] | None:
+        """The `ELSE IF` (two words on one line) after ``opener`` and before ``tokens[i]``, if any."""
+        k = tokens.index(opener)
+        for a, b in zip(tokens[k:i], tokens[k + 1:i]):
+            if a.type == "ELSE" and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos):
+                return a, b
+        return None
+
+    def brace_at(self, tokens: list[Tok], start: int, i: int) -> int | None:
+        """The index of a `{` that ends the line of the block header at ``tokens[start]`` (`IF cond {`)."""
+        n = len(tokens)
+        if start >= n or tokens[start].type not in BRACE_CLOSER:
+            return None
+        line = self.line(tokens[start].start_pos)
+        for b in range(start + 1, min(i + 1, n)):
+            t = tokens[b]
+            if self.line(t.start_pos) != line:
+                return None
+            if t.type == "LBRACE" and (b + 1 == n or self.line(tokens[b + 1].start_pos) != line):
+                return b
+        return None
+
+    def brace_block(self, tokens: list[Tok], i: int, driver: Driver, checkpoint, note):
+        """Repair a block written with braces: its `{` is reported once and read as THEN/DO, the matching `}`
+        as the block's END keyword, `} ELSE {` as ELSE."""
+        tok = tokens[i]
+        snapshot, start = checkpoint
+        b = self.brace_at(tokens, start, i)
+        if b is not None:
+            head, brace = tokens[start], tokens[b]
+            kw = "THEN" if head.type in ("IF", "ELSEIF") else "DO"
+            closer = BRACE_CLOSER[head.type]
+            note(P.UNEXPECTED_TOKEN, f"RAPID blocks are not written with braces: {head.type} … needs `{kw}` here "
+                 f"and {closer} at the end of the block", brace.start_pos, brace.end_pos,
+                 f"write `{kw}` instead of `{{` and `{closer}` instead of the matching `}}`",
+                 (brace.start_pos, brace.end_pos, kw), f"Replace `{{` with {kw}")
+            probe = snapshot.copy()
+            try:
+                for t in tokens[start:b]:
+                    probe.feed(t)
+                probe.feed(Tok(kw, "", brace.start_pos, brace.end_pos))
+            except ParseFailure:
+                # the header itself is broken too (`FOR i IN range(3) {`): it is skipped as in panic mode
+                probe = snapshot.copy()
+                try:
+                    for t in self.synthetic_header(head, brace, tokens[start + 1] if start + 1 < b else None):
+                        probe.feed(t)
+                except ParseFailure:
+                    return None
+                self.lost += 1
+                self.mark_lost(tokens, start, b + 1)
+            self.braces.append(closer)
+            self.sync_here = True
+            return b + 1, probe
+        if not self.braces:
+            return None
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        same_line = nxt is not None and self.line(nxt.start_pos) == self.line(tok.start_pos)
+        if tok.type == "LBRACE" and i and tokens[i - 1].type == "ELSE" and not same_line:
+            self.sync_here = True
+            return i + 1, driver  # `ELSE {`: the brace belongs to the block already reported
+        if tok.type == "RBRACE" and self.starts_line(tokens, i):
+            if same_line and nxt.type in ("ELSE", "ELSEIF"):
+                return i + 1, driver  # `} ELSE {`: the block goes on
+            probe = driver.copy()
+            try:
+                probe.feed(Tok(self.braces[-1], "", tok.start_pos, tok.end_pos))
+            except ParseFailure:
+                return None
+            self.braces.pop()
+            self.sync_here = True
+            return i + 1, probe
+        return None
+
+    def parameter_range(self, tokens: list[Tok]) -> tuple[int, int] | None:
+        """(index of the `(`, index of the `)`) of a PROC/FUNC header's parameter list; without a `)`, the index
+        of the first token that cannot be part of the list."""
+        n = len(tokens)
+        k = 1 if n and tokens[0].type == "LOCAL" else 0
+        if k >= n or tokens[k].type not in ("PROC", "FUNC"):
+            return None
+        k += 3 if tokens[k].type == "FUNC" else 2
+        if k >= n or tokens[k].type != "LPAR":
+            return None
+        for m in range(k + 1, n):
+            t = tokens[m].type
+            if t == "RPAR":
+                return k, m
+            if t == "SEMICOLON" or (t in LINE_SYNC and t not in ("NAME", "VAR", "PERS", "PLACEHOLDER")):
+                return k, m
+        return k, n
+
+    def broken_parameter(self, tokens: list[Tok], i: int, failure: ParseFailure, note):
+        """One bad parameter (`num{*,*} x`) is one finding: it is read as a placeholder and the header goes on,
+        so neither the routine's other parameters nor its body are lost."""
+        lp, rp = self.params
+        depth, p = 0, lp + 1
+        for m in range(lp + 1, i):
+            t = tokens[m].type
+            if t == "LBRACE":
+                depth += 1
+            elif t == "RBRACE":
+                depth = max(depth - 1, 0)
+            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR"):
+                p = m + 1
+        e = i
+        while e < rp:
+            t = tokens[e].type
+            if t == "LBRACE":
+                depth += 1
+            elif t == "RBRACE":
+                depth = max(depth - 1, 0)
+            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR"):
+                break
+            e += 1
+        point = self.param_points.get(p)
+        if point is None:
+            return None
+        tok = tokens[i]
+        a = tokens[p].start_pos if p < e else tok.start_pos
+        b = tokens[e - 1].end_pos if p < e else tok.start_pos
+        probe = point.copy()
+        try:
+            probe.feed(Tok("PLACEHOLDER", "", a, b))  # no `<…>` text: not an editor placeholder for RL113
+        except ParseFailure:
+            return None
+        text = self.source.text[a:b] if p < e else ""
+        kinds = [t.type for t in tokens[p:e]]
+        first = 1 if kinds and kinds[0] in ("VAR", "PERS", "INOUT") else 0
+        if (len(kinds) >= first + 4 and kinds[first] == "NAME" and kinds[first + 1] == "LBRACE"
+                and kinds[-1] == "NAME" and kinds[-2] == "RBRACE"):
+            mode = tokens[p].value + " " if first else ""
+            dims = "".join(t.value for t in tokens[p + first + 1:e - 1])
+            note(P.UNEXPECTED_TOKEN, f"parameter `{text}`: the dimensions go after the parameter's name",
+                 a, b, f"write `{mode}{tokens[p + first].value} {tokens[e - 1].value}{dims}`",
+                 (a, b, f"{mode}{tokens[p + first].value} {tokens[e - 1].value}{dims}"), "Move the dimensions")
+        else:
+            what = expected_text(failure.expected, self.spelling)
+            where = f" in parameter `{text}`" if text else ""
+            note(P.UNEXPECTED_TOKEN, f"unexpected {describe(tok)}{where}" + (f"; expected {what}" if what else ""),
+                 tok.start_pos, tok.end_pos, "a parameter is `[VAR|PERS|INOUT] type name`, with `{*}` after the "
+                 "name for an open array; optional parameters start with `\\`")
+        self.lost += 1
+        self.mark_lost(tokens, p, e)
+        return e, probe, e
+
+    def mark_lost(self, tokens: list[Tok], a: int, b: int) -> None:
+        """Note that ``tokens[a:b]`` did not reach the tree (the semantic tier keeps out of that text)."""
+        b = min(b, len(tokens))
+        if a < b:
+            self.lost_spans.append((tokens[a].start_pos, tokens[b - 1].end_pos))
+
+    def declaration_stub(self, tokens: list[Tok], start: int, end: int, driver: Driver) -> Driver:
+        """A skipped data declaration still declares its name: `VAR num n := {1, 2};` becomes `VAR num n;`, so
+        that the statements using ``n`` are checked against its type instead of reported as undefined."""
+        k = start
+        if k < end and tokens[k].type in ("LOCAL", "TASK"):
+            k += 1
+        if not (k + 2 < end and tokens[k].type in ("VAR", "PERS", "CONST") and tokens[k + 1].type == "NAME"
+                and tokens[k + 2].type == "NAME"):
+            return driver
+        at = tokens[end - 1].end_pos
+        for upto in (self.dims_end(tokens, k + 3, end), k + 3):
+            probe = driver.copy()
+            try:
+                for t in tokens[start:upto]:
+                    probe.feed(t)
+                probe.feed(Tok("SEMICOLON", "", at, at))
+            except ParseFailure:
+                continue
+            return probe
+        return driver
+
+    @staticmethod
+    def dims_end(tokens: list[Tok], k: int, end: int) -> int:
+        """The index after a declaration's `{…}` dimensions starting at ``k`` (``k`` when there are none)."""
+        if k >= end or tokens[k].type != "LBRACE":
+            return k
+        for m in range(k + 1, end):
+            if tokens[m].type == "RBRACE":
+                return m + 1
+            if tokens[m].type not in ("NUMBER", "COMMA", "NAME"):
+                break
+        return k
 
     def starts_line(self, tokens, j) -> bool:
         return j == 0 or self.line(tokens[j - 1].end_pos) != self.line(tokens[j].start_pos)
 
     @staticmethod
-    def synthetic_header(head: Tok, closer: Tok) -> list[Tok]:
+    def synthetic_header(head: Tok, closer: Tok, var: Tok | None = None) -> list[Tok]:
+        """A header that parses, standing for a broken one (a FOR keeps its own loop variable's name)."""
         a, b = head.start_pos, closer.end_pos
         if head.type in ("IF", "ELSEIF"):
             return [Tok(head.type, head.value, a, a), Tok("TRUE", "TRUE", a, b), Tok("THEN", "THEN", b, b)]
         if head.type == "WHILE":
             return [Tok("WHILE", "WHILE", a, a), Tok("TRUE", "TRUE", a, b), Tok("DO", "DO", b, b)]
-        return [Tok("FOR", "FOR", a, a), Tok("NAME", "i", a, a), Tok("FROM", "FROM", a, a), Tok("NUMBER", "1", a, a),
+        name = var.value if var is not None and var.type == "NAME" else "i"
+        return [Tok("FOR", "FOR", a, a), Tok("NAME", name, a, a), Tok("FROM", "FROM", a, a), Tok("NUMBER", "1", a, a),
                 Tok("TO", "TO", a, a), Tok("NUMBER", "1", a, b), Tok("DO", "DO", b, b)]
 
 
@@ -733,6 +1008,7 @@ def recover(parser, source: SourceFile):
                 stub = _routine_stub(chunk.tokens, source)
                 if stub is not None:
                     stub.syntax_errors = errors
+                    stub.header_ok = False
                     for prob in rec.problems[before:]:
                         prob.routine = stub.name.text
                     items = [stub]
@@ -763,7 +1039,9 @@ def recover(parser, source: SourceFile):
     modules.sort(key=lambda m: m.span.start)
     span = Span(modules[0].span.start, modules[-1].span.end, source.lines) if modules else Span(0, 0, source.lines)
     rec.problems.sort(key=lambda p: p.span.start)
-    return ParseResult(ast.Program(modules, span), rec.problems)
+    program = ast.Program(modules, span)
+    program.lost = sorted(rec.lost_spans)
+    return ParseResult(program, rec.problems)
 
 
 def _routine_stub(tokens: list[Tok], source: SourceFile) -> ast.Routine | None:

@@ -34,6 +34,7 @@ class UnknownInstruction(Rule):
     name = "unknown-instruction"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Call of an instruction or procedure that does not exist"
     examples_pass = ("MODULE m\n  PROC main()\n    WaitTime 1;\n    pick;\n  ENDPROC\n  PROC pick()\n"
                      "    Stop;\n  ENDPROC\nENDMODULE\n",)

@@ -30,6 +30,7 @@ class UnknownFunction(Rule):
     name = "unknown-function"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Call of a function that does not exist"
     examples_pass = ("MODULE m\n  VAR signaldi diPart;\n  PROC main()\n    IF DInput(diPart) = 1 THEN\n"
                      "      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n",)

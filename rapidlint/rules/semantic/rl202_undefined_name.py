@@ -34,6 +34,7 @@ class UndefinedName(Rule):
     name = "undefined-name"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Name, trap or label that is not declared"
     examples_pass = ("MODULE m\n  VAR num count;\n  PROC main()\n    count := count + 1;\n    GOTO done;\n"
                      "    done:\n  ENDPROC\nENDMODULE\n",)

@@ -29,6 +29,7 @@ class UnknownDataType(Rule):
     name = "unknown-data-type"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Data type that does not exist"
     examples_pass = ("MODULE m\n  RECORD part\n    num id;\n  ENDRECORD\n  VAR part p1;\n  VAR robtarget pHome;\n"
                      "  PROC main()\n    p1.id := 1;\n  ENDPROC\nENDMODULE\n",)

@@ -51,6 +51,7 @@ class AssumedExternalName(Rule):
     name = "assumed-external-name"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "Undeclared name assumed to come from a module that is not given"
     config_model = AssumedExternalOptions
     examples_pass = ("MODULE m\n  PERS tooldata tGripper := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,1],[1,0,0,0],0,0,0]];\n"

@@ -32,6 +32,7 @@ class DuplicateDeclaration(Rule):
     name = "duplicate-declaration"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Name declared twice in one module or routine"
     examples_pass = ("MODULE m\n  VAR num count := 0;\n  PROC main()\n    VAR num n;\n    n := count;\n"
                      "  ENDPROC\nENDMODULE\n",)

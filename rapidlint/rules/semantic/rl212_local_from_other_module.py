@@ -35,6 +35,7 @@ class LocalFromOtherModule(Rule):
     name = "local-from-other-module"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "LOCAL symbol used from another module"
     examples_pass = ("MODULE m\n  LOCAL VAR num n;\n  PROC main()\n    n := 1;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    grip;\n  ENDPROC\nENDMODULE\n"

@@ -34,6 +34,7 @@ class WrongRoutineKind(Rule):
     name = "wrong-routine-kind"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "FUNC called as a procedure, PROC used in an expression, or similar"
     examples_pass = ("MODULE m\n  VAR num a;\n  FUNC num area(num w, num h)\n    RETURN w * h;\n  ENDFUNC\n"
                      "  PROC main()\n    a := area(2, 3);\n  ENDPROC\nENDMODULE\n",)
@@ -45,7 +46,7 @@ class WrongRoutineKind(Rule):
     def check(self, ctx):
         refs = ctx.analysis(task_references)
         for ref in refs.mismatched:
-            if ref.file is not ctx.file or ref.damaged:
+            if ref.file is not ctx.file or (ref.damaged and ref.key in ref.file.lost_names):
                 continue
             text = _explain(ref)
             if text is not None:

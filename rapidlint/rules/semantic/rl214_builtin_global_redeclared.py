@@ -30,6 +30,7 @@ class BuiltinGlobalRedeclared(Rule):
     name = "builtin-global-redeclared"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Global redeclaration of tool0, wobj0, load0 or other system-module data"
     examples_pass = ("MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,1],[1,0,0,0],0,0,0]];\n"
                      "  PROC main()\n    MoveJ [[500,0,500],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v100, "

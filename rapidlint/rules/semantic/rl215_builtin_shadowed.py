@@ -36,6 +36,7 @@ class BuiltinShadowed(Rule):
     name = "builtin-shadowed"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "Declaration hides a built-in instruction, function, type or data"
     examples_pass = ("MODULE m\n  CONST num halfPi := pi / 2;\n  VAR num a;\n  PROC main()\n    a := halfPi;\n"
                      "  ENDPROC\nENDMODULE\n",)

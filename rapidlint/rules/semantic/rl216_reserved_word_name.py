@@ -28,6 +28,7 @@ class ReservedWordName(Rule):
     name = "reserved-word-name"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Reserved word used as a name"
     examples_pass = ("MODULE m\n  VAR num isReadOnly := 1;\n  PROC main()\n    isReadOnly := 0;\n  ENDPROC\n"
                      "ENDMODULE\n",)

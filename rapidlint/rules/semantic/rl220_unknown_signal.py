@@ -32,6 +32,7 @@ class UnknownSignal(Rule):
     name = "unknown-signal"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "I/O signal that is neither declared nor configured"
     examples_pass = ("MODULE m\n  VAR signaldo doGrip;\n  PROC main()\n    AliasIO \"DO_1\", doGrip;\n"
                      "    SetDO doGrip, 1;\n  ENDPROC\nENDMODULE\n",)

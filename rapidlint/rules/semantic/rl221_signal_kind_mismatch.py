@@ -45,6 +45,7 @@ class SignalKindMismatch(Rule):
     name = "signal-kind-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Signal of the wrong kind for the I/O instruction (input set, output waited on, analog as digital)"
     examples_pass = ("MODULE m\n  VAR signaldi diPart;\n  VAR signaldo doGrip;\n  PROC main()\n"
                      "    WaitDI diPart, 1;\n    SetDO doGrip, 1;\n  ENDPROC\nENDMODULE\n",)
@@ -56,7 +57,7 @@ class SignalKindMismatch(Rule):
         refs = ctx.analysis(task_references)
         table = refs.table
         for io in refs.io_calls:
-            if io.file is not ctx.file or io.damaged:
+            if io.file is not ctx.file:
                 continue
             call = io.call
             callee = io.callee

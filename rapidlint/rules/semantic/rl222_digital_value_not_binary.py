@@ -32,6 +32,7 @@ class DigitalValueNotBinary(Rule):
     name = "digital-value-not-binary"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Digital signal value other than 0 or 1"
     examples_pass = ("MODULE m\n  VAR signaldo doVacuum;\n  PROC main()\n    SetDO doVacuum, 1;\n"
                      "    SetDO doVacuum, 0;\n  ENDPROC\nENDMODULE\n",)
@@ -42,7 +43,7 @@ class DigitalValueNotBinary(Rule):
         refs = ctx.analysis(task_references)
         table = refs.table
         for io in refs.io_calls:
-            if io.file is not ctx.file or io.damaged:
+            if io.file is not ctx.file:
                 continue
             call = io.call
             allowed = (0.0, 1.0, 2.0) if io.callee.key in _EDGE_OK else (0.0, 1.0)

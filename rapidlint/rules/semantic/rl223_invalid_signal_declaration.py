@@ -33,6 +33,7 @@ class InvalidSignalDeclaration(Rule):
     name = "invalid-signal-declaration"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Signal data with an initial value, or declared PERS or CONST"
     fixable = True
     examples_pass = ("MODULE m\n  VAR signaldo doGrip;\n  PROC main()\n    AliasIO \"DO_1\", doGrip;\n"

@@ -28,6 +28,7 @@ class UnknownArgument(Rule):
     name = "unknown-argument"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Argument names a parameter the routine does not have"
     examples_pass = ("MODULE m\n  PROC main()\n    MoveL Offs(CRobT(),0,0,10), v100, fine, tool0 \\WObj:=wobj0;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -25,6 +25,7 @@ class MissingArgument(Rule):
     name = "missing-argument"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Required argument missing in a call"
     examples_pass = ("MODULE m\n  PROC main()\n    MoveL Offs(CRobT(),0,0,10), v100, z10, tool0;\n"
                      "  ENDPROC\nENDMODULE\n",)

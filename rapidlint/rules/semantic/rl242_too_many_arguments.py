@@ -27,6 +27,7 @@ class TooManyArguments(Rule):
     name = "too-many-arguments"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "More positional arguments than the routine's required parameters"
     examples_pass = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \" \\Num:=3;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \", 3;\n  ENDPROC\nENDMODULE\n",)

@@ -28,6 +28,7 @@ class ArgumentForm(Rule):
     name = "argument-form"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Switch given a value, optional value given as a switch, or `\\` on a required argument"
     examples_pass = ("MODULE m\n  PROC main()\n    WaitTime \\InPos, 0.5;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    WaitTime \\InPos:=TRUE, 0.5;\n  ENDPROC\nENDMODULE\n",

@@ -26,6 +26,7 @@ class ExclusiveArguments(Rule):
     name = "exclusive-arguments"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Mutually exclusive optional arguments both given, or an argument repeated"
     examples_pass = ("MODULE m\n  PROC main()\n    ConfL \\Off;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    ConfL \\On \\Off;\n  ENDPROC\nENDMODULE\n",)

@@ -27,6 +27,7 @@ class ArgumentOrder(Rule):
     name = "argument-order"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Optional argument out of declaration order"
     examples_pass = ("MODULE m\n  PROC main()\n    MoveL \\Conc, Offs(CRobT(),0,0,10), v100, z10, tool0;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -29,6 +29,7 @@ class ArgumentNotData(Rule):
     name = "argument-not-data"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "VAR/PERS/INOUT parameter given a value, constant or read-only data"
     examples_pass = ("MODULE m\n  VAR num n;\n  PROC main()\n    Incr n;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    Incr 5;\n  ENDPROC\nENDMODULE\n",

@@ -28,6 +28,7 @@ class ConditionalArgument(Rule):
     name = "conditional-argument"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Conditional argument `\\Arg?x` with x not an optional parameter"
     examples_pass = ("MODULE m\n  PROC go(\\wobjdata wo)\n"
                      "    MoveL Offs(CRobT(),0,0,10), v100, fine, tool0 \\WObj?wo;\n"

@@ -28,6 +28,7 @@ class ConditionNotBool(Rule):
     name = "condition-not-bool"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "IF/WHILE condition is not a bool expression"
     examples_pass = ("MODULE m\n  VAR num n := 1;\n  PROC main()\n    IF n = 1 THEN\n      Stop;\n    ENDIF\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -26,6 +26,7 @@ class ForBoundNotNum(Rule):
     name = "for-bound-not-num"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "FOR bound or STEP is not a num expression"
     examples_pass = ("MODULE m\n  PROC main()\n    FOR i FROM 1 TO 10 STEP 2 DO\n      WaitTime 0.1;\n"
                      "    ENDFOR\n  ENDPROC\nENDMODULE\n",)

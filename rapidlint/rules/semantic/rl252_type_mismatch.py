@@ -30,6 +30,7 @@ class TypeMismatch(Rule):
     name = "type-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Assignment, initial value or RETURN of the wrong type"
     examples_pass = ("MODULE m\n  VAR string s;\n  PROC main()\n    s := NumToStr(3, 0);\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  VAR string s;\n  PROC main()\n    s := 3;\n  ENDPROC\nENDMODULE\n",

@@ -28,6 +28,7 @@ class ArgumentTypeMismatch(Rule):
     name = "argument-type-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Argument type not accepted by its parameter"
     examples_pass = ("MODULE m\n  PROC main()\n    TPWrite \"Count\" \\Num:=3;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    TPWrite \"Count\" \\Num:=\"3\";\n  ENDPROC\nENDMODULE\n",

@@ -31,6 +31,7 @@ class CTimeAsNumber(Rule):
     name = "ctime-as-number"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "CTime() returns a string hh:mm:ss but is used as a number"
     examples_pass = ("MODULE m\n  PROC main()\n    TPWrite \"Started at \" + CTime();\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  VAR num t;\n  PROC main()\n    t := CTime() * 2;\n  ENDPROC\nENDMODULE\n",

@@ -28,6 +28,7 @@ class AggregateShape(Rule):
     name = "aggregate-shape"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Aggregate does not match its record or array shape (robtarget = 3+4+4+6 numbers)"
     examples_pass = ("MODULE m\n  CONST robtarget p10 := [[500,0,400],[1,0,0,0],[0,0,0,0],"
                      "[9E9,9E9,9E9,9E9,9E9,9E9]];\nENDMODULE\n",)

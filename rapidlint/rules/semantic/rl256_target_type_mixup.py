@@ -28,6 +28,7 @@ class TargetTypeMixup(Rule):
     name = "target-type-mixup"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "MoveL/MoveJ given a jointtarget, or MoveAbsJ a robtarget"
     examples_pass = ("MODULE m\n  CONST jointtarget jHome := [[0,0,0,0,90,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n"
                      "  PROC main()\n    MoveAbsJ jHome, v500, fine, tool0;\n  ENDPROC\nENDMODULE\n",)

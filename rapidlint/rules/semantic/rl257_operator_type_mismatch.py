@@ -32,6 +32,7 @@ class OperatorTypeMismatch(Rule):
     name = "operator-type-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Operator used with operand types it is not defined for (e.g. string + num)"
     examples_pass = ("MODULE m\n  VAR num n := 2;\n  PROC main()\n    TPWrite \"Parts: \" + NumToStr(n, 0);\n"
                      "  ENDPROC\nENDMODULE\n",)

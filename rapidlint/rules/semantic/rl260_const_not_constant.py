@@ -27,6 +27,7 @@ class ConstNotConstant(Rule):
     name = "const-not-constant"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "CONST without a value or with a non-constant initialiser"
     examples_pass = ("MODULE m\n  CONST num a := 2;\n  CONST num b := a * pi;\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  VAR num a := 2;\n  CONST num b := a * 2;\nENDMODULE\n",

@@ -29,6 +29,7 @@ class WriteToReadonly(Rule):
     name = "write-to-readonly"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Assignment to a CONST, read-only system data, a FOR variable or a signal"
     examples_pass = ("MODULE m\n  VAR num n := 10;\n  PROC main()\n    n := 12;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  CONST num n := 10;\n  PROC main()\n    n := 12;\n  ENDPROC\nENDMODULE\n",

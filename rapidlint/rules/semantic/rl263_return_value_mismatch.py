@@ -27,6 +27,7 @@ class ReturnValueMismatch(Rule):
     name = "return-value-mismatch"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "RETURN with a value in a PROC/TRAP or without one in a FUNC"
     examples_pass = ("MODULE m\n  PROC p()\n    RETURN;\n  ENDPROC\n  FUNC num f()\n    RETURN 1;\n  ENDFUNC\n"
                      "ENDMODULE\n",)

@@ -28,6 +28,7 @@ class DeclarationAfterStatement(Rule):
     name = "declaration-after-statement"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "Routine data declared after a statement"
     examples_pass = ("MODULE m\n  PROC main()\n    VAR num n;\n    n := 1;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    WaitTime 1;\n    VAR num n;\n    n := 1;\n  ENDPROC\nENDMODULE\n",)

@@ -28,6 +28,7 @@ class InvalidRoutineData(Rule):
     name = "invalid-routine-data"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "PERS, LOCAL or TASK declaration inside a routine"
     examples_pass = ("MODULE m\n  PERS num nCycles := 0;\n  PROC main()\n    VAR num n;\n    n := nCycles;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -41,6 +41,7 @@ class NonUnitQuaternion(Rule):
     name = "non-unit-quaternion"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "Orientation quaternion in an aggregate is not normalised"
     config_model = QuaternionOptions
     fixable = True

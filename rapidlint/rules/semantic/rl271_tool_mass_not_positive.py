@@ -28,6 +28,7 @@ class ToolMassNotPositive(Rule):
     name = "tool-mass-not-positive"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "tooldata/loaddata load mass ≤ 0 (event 41438 Undefined load)"
     examples_pass = ("MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,150],[1,0,0,0]],[1.5,[0,0,60],[1,0,0,0],0,0,0]];\n"
                      "ENDMODULE\n",)

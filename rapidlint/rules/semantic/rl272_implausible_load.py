@@ -38,6 +38,7 @@ class ImplausibleLoad(Rule):
     name = "implausible-load"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "Load centre of gravity or mass implausibly large"
     config_model = LoadOptions
     examples_pass = ("MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,150],[1,0,0,0]],[1.5,[0,0,60],[1,0,0,0],0,0,0]];\n"

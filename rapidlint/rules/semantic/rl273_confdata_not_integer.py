@@ -28,6 +28,7 @@ class ConfdataNotInteger(Rule):
     name = "confdata-not-integer"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "Configuration data (cf1, cf4, cf6, cfx) not integers"
     examples_pass = ("MODULE m\n  CONST robtarget p10 := [[500,0,400],[1,0,0,0],[0,0,-1,0],"
                      "[9E9,9E9,9E9,9E9,9E9,9E9]];\nENDMODULE\n",)

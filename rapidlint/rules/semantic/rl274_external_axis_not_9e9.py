@@ -30,6 +30,7 @@ class ExternalAxisNot9E9(Rule):
     name = "external-axis-not-9e9"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "External axes mix 9E9 (not connected) with zeros"
     fixable = True
     examples_pass = ("MODULE m\n  CONST robtarget p10 := [[500,0,400],[1,0,0,0],[0,0,0,0],"

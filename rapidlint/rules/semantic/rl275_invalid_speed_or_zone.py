@@ -33,6 +33,7 @@ class InvalidSpeedOrZone(Rule):
     name = "invalid-speed-or-zone"
     tier = Tier.semantic
     severity = Severity.error
+    partial_routines = True
     summary = "speeddata/zonedata with negative (or all-zero speed) components"
     examples_pass = ("MODULE m\n  CONST speeddata vSlow := [50,500,5000,1000];\n"
                      "  CONST zonedata zSmall := [FALSE,2,3,3,0.3,3,0.3];\nENDMODULE\n",)

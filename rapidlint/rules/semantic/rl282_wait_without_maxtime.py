@@ -31,6 +31,7 @@ class WaitWithoutMaxTime(Rule):
     name = "wait-without-maxtime"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "WaitDI/WaitDO/WaitUntil without \\MaxTime can hang forever"
     examples_pass = ("MODULE m\n  PROC main()\n    WaitDI di1, 1 \\MaxTime:=5;\n    WaitUntil \\InPos, TRUE;\n"
                      "  ENDPROC\nENDMODULE\n",)

@@ -29,6 +29,7 @@ class ConfigurationCheckOff(Rule):
     name = "configuration-check-off"
     tier = Tier.semantic
     severity = Severity.warning
+    partial_routines = True
     summary = "ConfJ \\Off / ConfL \\Off: arm configuration may drift between cycles"
     examples_pass = ("MODULE m\n  PROC main()\n    ConfL \\On;\n    ConfJ \\On;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    ConfL \\Off;\n  ENDPROC\nENDMODULE\n",)
