@@ -359,21 +359,7 @@ class _Assign:
         return hit
 
     def _find_written_args(self, call: ast.Node) -> list[ast.Argument]:
-        site = self.types.call(call) if not isinstance(call, ast.LateCall) else None
-        args = [a for a in call.args if a.value is not None and a.kind != "conditional"]
-        if site is None or site.binding is None or not site.signature.trusted:
-            return args  # unknown callee: it may write any argument
-        out = []
-        for a, p, slot in zip(call.args, site.binding.params, site.binding.slots):
-            if a.value is None or a.kind == "conditional":
-                continue
-            if p is None:
-                out.append(a)
-                continue
-            params = slot.params if slot is not None else (p,)
-            if any(x.by_reference for x in params):
-                out.append(a)
-        return out
+        return written_arguments(self.types, call)
 
     # -- the walk ------------------------------------------------------------------------------------------
 
@@ -491,6 +477,28 @@ class _Assign:
         else:
             for e in statement_expressions(s):
                 self.read(e, assigned)
+
+
+def written_arguments(types: "TaskTypes", call: ast.Node, *, ref: bool = True) -> list[ast.Argument]:
+    """The arguments of a call (ProcCall, Call or LateCall) that the callee may write: those bound to VAR, INOUT or
+    PERS parameters, and every argument of a callee whose parameters are unknown or only partly known. With
+    ``ref`` False the catalog's REF parameters do not count: the built-ins that have them (Present, Dim, Type,
+    IRMQMessage) take the data object itself and never change it."""
+    site = types.call(call) if not isinstance(call, ast.LateCall) else None
+    args = [a for a in call.args if a.value is not None and a.kind != "conditional"]
+    if site is None or site.binding is None or not site.signature.trusted:
+        return args  # unknown callee: it may write any argument
+    out = []
+    for a, p, slot in zip(call.args, site.binding.params, site.binding.slots):
+        if a.value is None or a.kind == "conditional":
+            continue
+        if p is None:
+            out.append(a)
+            continue
+        params = slot.params if slot is not None else (p,)
+        if any(x.by_reference and (ref or x.mode != "ref") for x in params):
+            out.append(a)
+    return out
 
 
 # ----------------------------------------------------------------------------------------- optional parameters

@@ -1,6 +1,7 @@
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation
-from rapidlint.semantic.flow import reachability
+from rapidlint.semantic.dataflow import task_dataflow
+from rapidlint.semantic.flow import is_true_literal
 from rapidlint.syntax import ast
 
 _WORDS = {ast.Return: "RETURN", ast.Exit: "EXIT", ast.Raise: "RAISE", ast.Goto: "GOTO", ast.Retry: "RETRY",
@@ -12,9 +13,13 @@ class UnreachableCode(Rule):
 
     ## What
     Statements after RETURN, EXIT, RAISE, GOTO, RETRY, TRYNEXT, ExitCycle, an IF/TEST all of whose branches leave,
-    or an endless `WHILE TRUE` loop — up to the next label that a GOTO targets. `Stop` only pauses the program, so
+    or an endless `WHILE TRUE` loop — up to the next label that a GOTO targets. Also the branches that a
+    constant condition makes dead (the data-flow analysis decides it, see RL288): the body of `IF FALSE`,
+    `WHILE FALSE`, of an IF whose condition is always FALSE given the values that reach it, an ELSE/ELSEIF after
+    a condition that is always TRUE, a CASE the TEST subject can never match. `Stop` only pauses the program, so
     the code after it is reachable and not reported; neither is code after RAISE when the ERROR handler resumes
-    with TRYNEXT.
+    with TRYNEXT. A FOR loop always runs at least once (the counter starts inside its range, as the manual
+    defines it), so `FOR i FROM 1 TO 0` is not dead code.
 
     ## Why
     Dead code is usually a mistake: a debugging RETURN left in, or a sequence placed after an endless loop.
@@ -33,26 +38,44 @@ class UnreachableCode(Rule):
     name = "unreachable-code"
     tier = Tier.semantic
     severity = Severity.warning
-    summary = "Statement after RETURN/EXIT/RAISE/GOTO or an endless loop can never run"
+    summary = "Statement can never run (after RETURN/EXIT/RAISE/GOTO, an endless loop, or a constant condition)"
     examples_pass = ("MODULE m\n  PROC main()\n    Stop;\n    WaitTime 1;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    RETURN;\n    WaitTime 1;\n  ENDPROC\nENDMODULE\n",
                      "MODULE m\n  PROC main()\n    WHILE TRUE DO\n      WaitTime 1;\n    ENDWHILE\n    Stop;\n"
-                     "  ENDPROC\nENDMODULE\n")
+                     "  ENDPROC\nENDMODULE\n",
+                     "MODULE m\n  PROC main()\n    VAR bool bDone := TRUE;\n    IF NOT bDone THEN\n      Stop;\n"
+                     "    ENDIF\n  ENDPROC\nENDMODULE\n")
 
     def check(self, ctx):
+        flow = ctx.analysis(task_dataflow)
         for r in ctx.file.routines:
-            if r.syntax_errors:
-                continue
-            for dead, ender in reachability(r).dead:
-                word = _WORDS.get(type(ender))
-                if word is None:
-                    if isinstance(ender, ast.While):
-                        word = "the endless WHILE TRUE loop"
-                    elif isinstance(ender, ast.ProcCall):
-                        word = ender.name.text
-                    else:
-                        word = "a statement whose every branch leaves"
-                yield Violation(f"unreachable: this statement comes after {word} (line "
-                                f"{ctx.file.location(ender.span).line})", dead.span,
-                                hint="it can never run: delete it or move it before the statement that leaves "
-                                     "(Stop only pauses, so code after Stop is reachable)")
+            for d in flow.of(r, ctx.file).dead:
+                line = ctx.file.location(d.cause.span).line
+                why = " (" + "; ".join(d.reasons) + ")" if d.reasons else ""
+                if d.kind == "after":
+                    message = f"unreachable: this statement comes after {_ender(d.cause)} (line {line})"
+                    hint = ("it can never run: delete it or move it before the statement that leaves "
+                            "(Stop only pauses, so code after Stop is reachable)")
+                elif d.kind == "branch":
+                    message = f"unreachable: the condition at line {line} is always FALSE here{why}"
+                    hint = "this branch never runs: delete it, or test what actually changes"
+                elif d.kind == "else":
+                    message = f"unreachable: the condition at line {line} is always TRUE, so this branch is never " \
+                              f"taken{why}"
+                    hint = "the earlier branch always runs: delete this one, or test what actually changes"
+                else:  # "case", "default"
+                    message = (f"unreachable: the TEST at line {line} never selects this "
+                               f"{'CASE' if d.kind == 'case' else 'DEFAULT'}{why}")
+                    hint = "this branch never runs: delete it, or test what actually changes"
+                yield Violation(message, d.statement.span, hint=hint)
+
+
+def _ender(ender) -> str:
+    word = _WORDS.get(type(ender))
+    if word is not None:
+        return word
+    if isinstance(ender, ast.While):
+        return "the endless WHILE TRUE loop" if is_true_literal(ender.condition) else "a loop that never ends"
+    if isinstance(ender, ast.ProcCall):
+        return ender.name.text
+    return "a statement whose every branch leaves"
