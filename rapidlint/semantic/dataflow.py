@@ -162,8 +162,8 @@ def _sig(v: Any) -> Any:
 
 
 def _base_ref(e: ast.Node) -> ast.NameRef | None:
-    while isinstance(e, (ast.Index, ast.Component)):
-        e = e.base
+    while isinstance(e, (ast.Index, ast.Component, ast.Paren)):
+        e = e.inner if isinstance(e, ast.Paren) else e.base
     return e if isinstance(e, ast.NameRef) else None
 
 
@@ -201,7 +201,7 @@ class _Walker:
         # Function calls that may write routine data, by position (found once from the task's call sites).
         self._call_writes: list[tuple[int, int, ast.Node]] = sorted(
             (site.node.span.start, site.node.span.end, site.node) for site in types.calls_in(file)
-            if site.routine is r and isinstance(site.node, ast.Call) and written_arguments(types, site.node, ref=False))
+            if site.routine is r and isinstance(site.node, ast.Call) and _writes(types, site.node))
         self._call_starts = [c[0] for c in self._call_writes]
         self.volatile: set = set()
         for h in r.handlers:
@@ -240,11 +240,11 @@ class _Walker:
                 if isinstance(s, (ast.Assignment, ast.Connect)):
                     self._add_target(s.target, out)
                 elif isinstance(s, (ast.ProcCall, ast.LateCall)):
-                    for a in written_arguments(self.types, s, ref=False):
+                    for a in _writes(self.types, s):
                         self._add_target(a.value, out)
             start, end = stmts[0].span.start, stmts[-1].span.end
             for call in self._calls_between(start, end):
-                for a in written_arguments(self.types, call, ref=False):
+                for a in _writes(self.types, call):
                     self._add_target(a.value, out)
         hit = self._written[id(stmts)] = frozenset(out)
         return hit
@@ -626,7 +626,7 @@ class _Walker:
             return flow
         keys: set = set()
         for call in self._calls_between(e.span.start, e.span.end):
-            for a in written_arguments(self.types, call, ref=False):
+            for a in _writes(self.types, call):
                 self._add_target(a.value, keys)
         return self.forget(flow, keys) if keys else flow
 
@@ -677,7 +677,7 @@ class _Walker:
                 self.inspect(s.target, flow)
             self.inspect_args(s, flow)
             keys: set = set()
-            for a in written_arguments(self.types, s, ref=False):
+            for a in _writes(self.types, s):
                 self._add_target(a.value, keys)
             flow = self.forget(flow, keys)
             for a in s.args:
@@ -725,7 +725,7 @@ class _Walker:
     def _expr_writes(self, e: ast.Node) -> set:
         keys: set = set()
         for call in self._calls_between(e.span.start, e.span.end):
-            for a in written_arguments(self.types, call, ref=False):
+            for a in _writes(self.types, call):
                 self._add_target(a.value, keys)
         return keys
 
@@ -926,6 +926,16 @@ class _Walker:
                     st = self.narrow(ast.Binary("=", subject, v, subject.span), "=", False, st,
                                      f"CASE at line {self.line(case)} is not taken on this path")
         return st
+
+
+def _writes(types: "TaskTypes", call: ast.Node) -> list[ast.Argument]:
+    """The arguments a call may write. A built-in whose catalog entry is not fully verified (confidence below
+    ``high``) may write any of them: such entries have been seen to list an output parameter as IN
+    (GetTaskName's ``\\TaskNo``), and a value wrongly kept would make a condition look constant."""
+    site = types.call(call) if not isinstance(call, ast.LateCall) else None
+    if site is not None and site.signature.builtin and site.signature.confidence != "high":
+        return [a for a in call.args if a.value is not None and a.kind != "conditional"]
+    return written_arguments(types, call, ref=False)
 
 
 def _deep_copy(v: Any) -> Any:

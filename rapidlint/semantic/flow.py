@@ -504,8 +504,10 @@ def written_arguments(types: "TaskTypes", call: ast.Node, *, ref: bool = True) -
 # ----------------------------------------------------------------------------------------- optional parameters
 
 
-def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes") -> list[tuple[ast.NameRef, "Symbol"]]:
-    """Uses of optional (non-switch) parameters of ``r`` with no ``Present(p)`` test before them.
+def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes",
+                        skip: frozenset[int] | set[int] = frozenset()) -> list[tuple[ast.NameRef, "Symbol"]]:
+    """Uses of optional (non-switch) parameters of ``r`` with no ``Present(p)`` test before them; uses whose id is
+    in ``skip`` (already reported otherwise) are passed over.
 
     A use counts as tested when any ``Present(p)`` call comes earlier in the routine's text — the usual shapes
     (``IF Present(p) THEN … p …``, ``IF NOT Present(p) RETURN;``, a flag set from Present) all have it first.
@@ -554,7 +556,7 @@ def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes") 
     seen: set[str] = set()
     for ref, sym in sorted(uses, key=lambda u: u[0].span.start):
         k = ref.name.key
-        if id(ref) in excluded or k in seen:
+        if id(ref) in excluded or k in seen or id(ref) in skip:
             continue
         guard = first_present.get(k)
         if guard is not None and guard < ref.span.start:

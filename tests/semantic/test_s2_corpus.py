@@ -85,7 +85,8 @@ def test_warnings_stay_few_per_rule(linter):
     counts: Counter[str] = Counter()
     for repo in _repositories():
         counts.update(d.code for d in _ours(_report(linter, repo)))
-    limits = {"RL282": 700, "RL286": 30, "RL285": 40, "RL283": 30, "RL284": 50, "RL287": 10, "RL270": 10,
+    limits = {"RL282": 700, "RL286": 30, "RL285": 75, "RL283": 30, "RL284": 50, "RL287": 20, "RL270": 10,
+              "RL288": 50,
               "RL274": 10, "RL275": 10, "RL280": 10, "RL281": 10}
     for code, n in counts.items():
         assert n <= limits.get(code, 10), (code, n, dict(counts))

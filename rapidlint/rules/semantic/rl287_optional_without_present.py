@@ -68,9 +68,7 @@ class OptionalWithoutPresent(Rule):
                                     use.ref.span,
                                     hint=f"on that path this raises ERR_NOTPRES: test `IF Present({name}) THEN "
                                          f"…` first, or pass it on with `\\Arg?{name}`")
-            for ref, sym in unguarded_optionals(r, ctx.file, types):
-                if id(ref) in reported or id(ref) in result.present:
-                    continue
+            for ref, sym in unguarded_optionals(r, ctx.file, types, reported | result.present):
                 yield Violation(f"optional parameter `{ref.name.text}` is used without a Present({sym.name}) "
                                 "check", ref.span,
                                 hint=f"if the caller omits \\{sym.name}, this raises ERR_NOTPRES: test "
