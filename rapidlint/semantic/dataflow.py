@@ -89,6 +89,7 @@ class DeadCode:
     kind: str  # "after" (a statement that leaves), "branch" (a condition that never holds), "else", "case"
     cause: ast.Node  # the statement that leaves, or the condition / TEST
     reasons: list[str] = field(default_factory=list)
+    configuration: bool = False  # decided by CONST data alone (a configuration switch), not by routine data
 
 
 @dataclass(slots=True)
@@ -608,7 +609,7 @@ class _Walker:
             values = [self.ev(idx, st) for st in flow]
             bad = []
             for v in values:
-                if is_number(v) and v == int(v) and not 1 <= v <= size:
+                if is_number(v) and (v != int(v) or not 1 <= v <= size):  # 1.5 is no index either
                     bad.append(v)
                 elif isinstance(v, Range) and v.taken and (v.lo < 1 or v.hi > size):
                     bad.append(v)
@@ -807,8 +808,12 @@ class _Walker:
     def branch_dead(self, cond: ast.Node, taken: list[State], before: list[State]) -> DeadCode | None:
         if taken or not before:
             return None
-        reasons, _ = self.reasons(cond, before)
-        return DeadCode(cond, "branch", cond, reasons)
+        reasons, only_constants = self.reasons(cond, before)
+        return DeadCode(cond, "branch", cond, reasons, only_constants and bool(reasons))
+
+    def else_dead(self, at: ast.Node, last: ast.Node, flow: list[State]) -> DeadCode:
+        reasons, only_constants = self.reasons(last, flow)
+        return DeadCode(at, "else", last, reasons, only_constants and bool(reasons))
 
     def if_stmt(self, s: ast.If, flow: list[State], depth: int) -> list[State]:
         out: list[State] = []
@@ -821,7 +826,7 @@ class _Walker:
             yes, no = self.invalidate_calls(b.condition, yes), self.invalidate_calls(b.condition, no)
             dead = self.branch_dead(b.condition, yes, rest)
             if last is not None and flow:  # an earlier condition always holds: this ELSEIF is never tested
-                dead = DeadCode(b.condition, "else", last, self.reasons(last, flow)[0])
+                dead = self.else_dead(b.condition, last, flow)
             out += self.seq(b.body, yes, depth + 1, dead)
             if rest and not no:
                 last = b.condition
@@ -829,8 +834,7 @@ class _Walker:
         if s.else_body is not None:
             dead = None
             if last is not None and flow:
-                reasons, _ = self.reasons(last, flow)
-                dead = DeadCode(last, "else", last, reasons)
+                dead = self.else_dead(last, last, flow)
             out += self.seq(s.else_body, rest, depth + 1, dead)
         else:
             out += rest
@@ -933,7 +937,8 @@ def _writes(types: "TaskTypes", call: ast.Node) -> list[ast.Argument]:
     ``high``) may write any of them: such entries have been seen to list an output parameter as IN
     (GetTaskName's ``\\TaskNo``), and a value wrongly kept would make a condition look constant."""
     site = types.call(call) if not isinstance(call, ast.LateCall) else None
-    if site is not None and site.signature.builtin and site.signature.confidence != "high":
+    if site is not None and site.signature is not None and site.signature.builtin and \
+            site.signature.confidence != "high":
         return [a for a in call.args if a.value is not None and a.kind != "conditional"]
     return written_arguments(types, call, ref=False)
 

@@ -229,3 +229,18 @@ def test_duplicate_record_component():
 def test_analysis_is_shared_and_survives_syntax_errors():
     text = routine("    IF v = 1 THEN\n      Stop;\n    ENDIF\n    v := := 2;\n", decls="    VAR num v := -1;\n")
     assert found(text, "RL288") == []  # a routine with syntax errors is not analysed
+
+
+def test_branch_dead_by_configuration_constant_is_info():
+    text = routine("    IF nMode = 3 THEN\n      Stop;\n    ELSE\n      WaitTime 1;\n    ENDIF\n",
+                   data="  CONST num nMode := 2;\n")
+    assert found(text, "RL285") == [(5, "info")]
+    text = routine("    IF nMode = 2 THEN\n      Stop;\n    ELSE\n      WaitTime 1;\n    ENDIF\n",
+                   data="  CONST num nMode := 2;\n")
+    assert found(text, "RL285") == [(7, "info")]
+
+
+def test_non_integer_index():
+    text = routine("    t{1.5} := 0;\n", decls="    VAR num t{5};\n")
+    assert found(text, "RL289") == [(4, "error")]
+    assert messages(text, "RL289") == ["index 1.5 of `t` is not a whole number"]

@@ -67,7 +67,10 @@ class UnreachableCode(Rule):
                     message = (f"unreachable: the TEST at line {line} never selects this "
                                f"{'CASE' if d.kind == 'case' else 'DEFAULT'}{why}")
                     hint = "this branch never runs: delete it, or test what actually changes"
-                yield Violation(message, d.statement.span, hint=hint)
+                if d.configuration:
+                    hint = "decided by CONST data alone: if this is a configuration switch, that is intended"
+                yield Violation(message, d.statement.span, hint=hint,
+                                severity=Severity.info if d.configuration else None)
 
 
 def _ender(ender) -> str:

@@ -9,7 +9,8 @@ class IndexOutOfBounds(Rule):
 
     ## What
     An index of an array whose size is declared (`VAR num a{5}`) that is a constant or a propagated value outside
-    `1..size` on every path that reaches it (`a{0}`, `a{6}`, `a{i}` after `i := 6`) — an error, since that
+    `1..size` or not a whole number on every path that reaches it (`a{0}`, `a{6}`, `a{1.5}`, `a{i}` after
+    `i := 6`) — an error, since that
     statement fails whenever it runs — or the counter of a FOR loop with constant bounds that leaves the
     dimension (`FOR i FROM 1 TO 6 DO a{i} …`) — a warning, since a RETURN or EXIT could end the loop before.
     Loops bounded by `Dim(a, 1)` stay inside and are not reported; arrays passed as `{*}` parameters are not
@@ -55,6 +56,8 @@ class IndexOutOfBounds(Rule):
                 if isinstance(p.value, Range):
                     message = (f"index runs from {p.value.lo:g} to {p.value.hi:g} but {where} has {p.size} "
                                f"element{'s' if p.size != 1 else ''}{why}")
+                elif p.value != int(p.value):
+                    message = f"index {p.value:g} of {where} is not a whole number{why}"
                 else:
                     message = (f"index {p.value:g} is outside {where}, which has {p.size} "
                                f"element{'s' if p.size != 1 else ''} (1 to {p.size}){why}")
