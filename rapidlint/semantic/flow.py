@@ -7,6 +7,8 @@ programs that work on real controllers and must not invent problems:
 
 * a label that some GOTO targets makes the code after it reachable again;
 * RAISE resumes after itself when the routine's ERROR handler contains TRYNEXT;
+* an IF/ELSEIF chain one of whose conditions complements an earlier one (``a <= b`` / ``a > b``) always takes a
+  branch (:mod:`rapidlint.semantic.conditions`);
 * ``WHILE TRUE`` never ends unless its body holds a GOTO; ``Stop`` only pauses, so code after it is reachable;
 * data read before it is written is reported only when *no* path could have written it first (loops, labels and
   RETRY make everything written anywhere in them count as possibly written).
@@ -20,6 +22,7 @@ import re
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Iterator
 
+from rapidlint.semantic.conditions import covers_every_case
 from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -144,12 +147,15 @@ class Reachability:
 
     Attributes:
         falls_through: the end of the routine body can be reached (a FUNC then ends without RETURN value).
+        returns: some reachable statement of the body is a RETURN (with ``falls_through``: the routine ends without
+            a value only on some paths, not every time it runs).
         dead: first statement of each run of statements that can never run, with the statement that ends the
             run before it.
     """
 
     falls_through: bool
     dead: list[tuple[ast.Node, ast.Node]] = field(default_factory=list)
+    returns: bool = False
 
 
 def reachability(r: ast.Routine) -> Reachability:
@@ -159,9 +165,10 @@ def reachability(r: ast.Routine) -> Reachability:
     resumes = error is not None and any(isinstance(s, ast.TryNext) for s in iter_statements(error.body))
     walker = _Reach(targets, resumes)
     falls = walker.seq(r.body, 0)
+    returns = walker.returns
     for h in r.handlers:
         walker.seq(h.body, 0)
-    return Reachability(falls, walker.dead)
+    return Reachability(falls, walker.dead, returns)
 
 
 class _Reach:
@@ -169,6 +176,7 @@ class _Reach:
         self.targets = targets
         self.raise_resumes = raise_resumes
         self.dead: list[tuple[ast.Node, ast.Node]] = []
+        self.returns = False
 
     def seq(self, stmts: list, depth: int) -> bool:
         if depth > MAX_DEPTH:
@@ -192,7 +200,10 @@ class _Reach:
         return reachable
 
     def stmt(self, s: ast.Node, depth: int) -> bool:
-        if isinstance(s, (ast.Return, ast.Exit, ast.Goto, ast.Retry, ast.TryNext)):
+        if isinstance(s, ast.Return):
+            self.returns = True
+            return False
+        if isinstance(s, (ast.Exit, ast.Goto, ast.Retry, ast.TryNext)):
             return False
         if isinstance(s, ast.Raise):
             return self.raise_resumes
@@ -205,7 +216,10 @@ class _Reach:
             return True
         if isinstance(s, ast.If):
             results = [self.seq(b.body, depth + 1) for b in s.branches]
-            rest = self.seq(s.else_body, depth + 1) if s.else_body is not None else True
+            if s.else_body is not None:
+                rest = self.seq(s.else_body, depth + 1)
+            else:  # no ELSE: the chain falls through unless one branch's condition complements an earlier one
+                rest = not covers_every_case([b.condition for b in s.branches])
             return any(results) or rest
         if isinstance(s, ast.CompactIf):
             self.seq([s.statement], depth + 1)

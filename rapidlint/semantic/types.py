@@ -1232,6 +1232,10 @@ class _Checker:
         if kind is None:
             return
         mode = p.mode.upper()
+        if p.mode == "ref" and kind != "expr":
+            # REF (Dim, Present, Type, IRMQMessage) passes the data object itself so the built-in can look at it;
+            # none writes through it, so a constant, a FOR variable or read-only system data is fine
+            return
         text = _text(self.where.file, arg.value)
         bad = None
         if kind == "expr":
@@ -1256,7 +1260,9 @@ class _Checker:
             need = "a VAR or PERS data object"
         self.issue("arg-reference", arg.value.span,
                    f"parameter {p.name} of {sig.name} is {mode}: {bad}",
-                   hint=f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it")
+                   hint=(f"{sig.name} looks at the data object itself through {p.name}, so it needs {need}; pass "
+                         "its name" if p.mode == "ref" else
+                         f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it"))
 
     def reference_kind(self, e: ast.Node) -> str | None:
         """``var``/``pers``/``inout``/``const``/``for``/``readonly`` for data references, ``expr`` for values,

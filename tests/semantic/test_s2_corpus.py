@@ -15,18 +15,14 @@ CORPUS = Path(__file__).resolve().parents[2].parent / "shared" / "corpus" / "rap
 SELECT = ["RL24", "RL25", "RL26", "RL27", "RL28"]
 
 _VINROS = "rparak__VInRoS_ABB_RS"
-# Errors checked by reading the file and confirmed to be real defects: (repository, path, line, code).
-REAL_DEFECTS: frozenset[tuple[str, str, int, str]] = frozenset({
-    # FUNC set_speeddata / set_zonedata map a PLC number to speed/zone data with TEST … CASE 0..23 and no DEFAULT:
-    # any other number falls off ENDFUNC and the controller stops with ERR_FNCNORET. The same module is copied
-    # into three tasks of two backups.
-    (_VINROS, "BACKUP/120-101618_BACKUP_2024-06-25/RAPID/TASK2/PROGMOD/Module1.mod", 302, "RL262"),
-    (_VINROS, "BACKUP/120-101618_BACKUP_2024-06-25/RAPID/TASK2/PROGMOD/Module1.mod", 364, "RL262"),
-    (_VINROS, "BACKUP/14000-502116_BACKUP_2024-06-26/RAPID/TASK5/PROGMOD/Module1.mod", 302, "RL262"),
-    (_VINROS, "BACKUP/14000-502116_BACKUP_2024-06-26/RAPID/TASK5/PROGMOD/Module1.mod", 364, "RL262"),
-    (_VINROS, "BACKUP/14000-502116_BACKUP_2024-06-26/RAPID/TASK8/PROGMOD/Module1.mod", 302, "RL262"),
-    (_VINROS, "BACKUP/14000-502116_BACKUP_2024-06-26/RAPID/TASK8/PROGMOD/Module1.mod", 364, "RL262"),
-})
+# FUNC set_speeddata / set_zonedata map a PLC number to speed/zone data with TEST … CASE 0..23 and no DEFAULT: any
+# other number falls off ENDFUNC (ERR_FNCNORET). The controller loaded these modules (a backup), so they fail only
+# on some data: warnings, not errors. The same module is copied into three tasks of two backups.
+VINROS_FALL_THROUGH: frozenset[tuple[str, int]] = frozenset(
+    (f"BACKUP/{backup}/RAPID/{task}/PROGMOD/Module1.mod", line)
+    for backup, task in (("120-101618_BACKUP_2024-06-25", "TASK2"), ("14000-502116_BACKUP_2024-06-26", "TASK5"),
+                         ("14000-502116_BACKUP_2024-06-26", "TASK8"))
+    for line in (302, 364))
 
 pytestmark = pytest.mark.skipif(not CORPUS.is_dir(), reason="shared corpus not available")
 
@@ -60,23 +56,21 @@ def test_no_false_errors(linter, repo):
     assert not [d for d in report.diagnostics if d.code in ("RL001", "RL003")], "a rule or analysis failed"
     errors = []
     for d in _ours(report):
-        if d.severity.value != "error":
-            continue
-        rel = Path(d.location.path).resolve().relative_to(repo.resolve()).as_posix()
-        if (repo.name, rel, d.location.line, d.code) not in REAL_DEFECTS:
+        if d.severity.value == "error":
+            rel = Path(d.location.path).resolve().relative_to(repo.resolve()).as_posix()
             errors.append(f"{rel}:{d.location.line}: {d.code} {d.message}")
     assert errors == []
 
 
-def test_allow_list_is_still_needed(linter):
-    """Every allow-listed defect is still reported (a stale entry would hide a regression elsewhere)."""
+def test_partial_fall_through_is_a_warning(linter):
+    """The TEST without DEFAULT of real controller code is still found, as a warning."""
     repo = CORPUS / _VINROS
     if not repo.is_dir():
         pytest.skip("repository not in the corpus")
     report = _report(linter, repo)
-    found = {(_VINROS, Path(d.location.path).resolve().relative_to(repo.resolve()).as_posix(), d.location.line,
-              d.code) for d in _ours(report) if d.severity.value == "error"}
-    assert found == set(REAL_DEFECTS)
+    found = {(Path(d.location.path).resolve().relative_to(repo.resolve()).as_posix(), d.location.line):
+             d.severity.value for d in _ours(report) if d.code == "RL262"}
+    assert found == {key: "warning" for key in VINROS_FALL_THROUGH}
 
 
 def test_warnings_stay_few_per_rule(linter):

@@ -30,7 +30,7 @@ EXPECTED = {
     28: ("RL285", "warning", "delete"),
     33: ("RL287", "warning", "Present(offset)"),
     34: ("RL286", "warning", "pDrop"),
-    37: ("RL262", "error", "ERR_FNCNORET"),
+    37: ("RL262", "warning", "ERR_FNCNORET"),  # only weight <= 0 falls through
 }
 
 

@@ -165,8 +165,12 @@ def test_tool_and_load_sanity():
     text = f"MODULE m\n{data}ENDMODULE\n"
     found = lint(text, "RL271", "RL272")
     assert [(d.code, d.location.line, d.severity.value) for d in found] == [
-        ("RL271", 2, "error"), ("RL272", 3, "warning"), ("RL271", 4, "warning")]
+        ("RL271", 2, "warning"), ("RL272", 3, "warning")]  # lNone (line 4) is "no payload", like load0
     assert "41438" in found[0].hint
+    moved = lint(f"MODULE m\n{data}  PROC main()\n    MoveL Offs(CRobT(),0,0,5), v100, fine, t0;\n  ENDPROC\n"
+                 "ENDMODULE\n", "RL271")
+    assert [(d.location.line, d.severity.value) for d in moved] == [(2, "error")]
+    assert "MoveL moves with it" in moved[0].message
 
 
 def test_confdata_extax_speed_zone():
