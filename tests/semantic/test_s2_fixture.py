@@ -48,5 +48,6 @@ def test_fixture_defects_at_their_lines():
 def test_fixes_offered_for_the_fixture():
     report = lint_paths([FIXTURE], no_plugins=True)
     by_code = {d.code: d for d in report.diagnostics}
-    assert by_code["RL270"].fix.applicability == "safe"
+    # [0.7,0,0.7,0] has norm 0.99: too far from 1 for rounding, so normalising is a guess (unsafe)
+    assert by_code["RL270"].fix.applicability == "unsafe"
     assert by_code["RL280"].fix.applicability == "unsafe" and by_code["RL280"].fix.edits[0].content == "fine"

@@ -142,9 +142,11 @@ def test_declaration_rules():
 def test_quaternion_fix_is_the_normalised_value():
     text = "MODULE m\n  CONST robtarget p := [[1,2,3],[0.7,0,0.7,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\nENDMODULE\n"
     (d,) = lint(text, "RL270")
-    assert d.fix is not None and d.fix.applicability == "safe"
+    assert d.fix is not None and d.fix.applicability == "unsafe"  # norm 0.99: not rounding (see RL270)
     assert d.fix.edits[0].content == "[0.707107,0,0.707107,0]"
     assert "0.989949" in d.message
+    (rounded,) = lint(text.replace("[0.7,0,0.7,0]", "[0.707,0,0.707,0]"), "RL270")
+    assert rounded.fix.applicability == "safe" and rounded.fix.edits[0].content == "[0.707107,0,0.707107,0]"
     # a tighter or looser tolerance comes from the configuration
     loose = "MODULE m\n  CONST orient q := [0.707,0,0.707,0];\nENDMODULE\n"
     assert lint(loose, "RL270") and not lint(loose, "RL270", rules={"non-unit-quaternion": {"tolerance": 0.01}})
