@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 from rapidlint.semantic.io import KIND_WORDS, signal_kind_of_type
 from rapidlint.semantic.names_args import bound_types
 from rapidlint.semantic.names_refs import CALL, DATA, FUNC, LABEL, TRAP, TYPE, WRITE, Ref, task_references
+from rapidlint.semantic.suggest_values import value_suggestion
 from rapidlint.semantic.symbols import TaskSymbols
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -411,6 +412,11 @@ class _Suggester:
         return found
 
     def hint(self, ref: Ref, role: str) -> str | None:
+        if role in (DATA, WRITE):
+            # v250 / z3: the neighbours by value (v200/v300), never the nearest spelling (v2500 is 10x faster)
+            by_value = value_suggestion(ref.name.text, self.table)
+            if by_value is not None:
+                return by_value
         names = self.names(ref, role)
         if not names:
             return None
