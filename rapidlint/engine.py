@@ -42,8 +42,8 @@ from rapidlint.rules.base import Rule, Violation
 from rapidlint.source import SourceError, SourceFile
 from rapidlint.suppressions import FileSuppressions
 from rapidlint.syntax import ast
-from rapidlint.task import (Discovered, Discoverer, FileNote, FileOutline, SplitNote, Task, TaskPlan, TaskShape,
-                            foreign_reason, split_programs)
+from rapidlint.task import Discovered, Discoverer, FileNote, Task, TaskPlan, foreign_reason
+from rapidlint.task_split import FileOutline, SplitNote, TaskShape, split_programs
 
 FAIL_ON_CHOICES = ("error", "warning", "info", "hint", "never")
 
@@ -470,14 +470,34 @@ class _Run:
         self._emit_meta(note.code, loc, note.message, hint=note.hint)
 
     def _split_note(self, split: SplitNote, entry: str, count: int) -> None:
-        names = [m.path for m in split.mains]
-        shown = ", ".join(names[:5]) + (f", … ({len(names) - 5} more)" if len(names) > 5 else "")
+        """RL006: how the modules defining the entry routine were grouped, and the names that decided it."""
         first = split.mains[0]
         loc = first.procs.get(entry.lower()) or _file_location(first.path)
         where = _display(split.root) or "."
-        message = (f"{len(split.mains)} independent programs under {where} (modules defining PROC {entry}) are checked "
-                   f"as separate tasks: {shown}")
+        together = [g for g in split.groups if len(g) > 1]
         parts = []
+        if together:
+            ties = []
+            for g in together:
+                paths = {m.path for m in g}
+                shown = [t for t in split.ties if t.owner in paths][:4]
+                ties.append(", ".join(f"{t.user} uses `{t.name}` of {t.owner}" for t in shown))
+            kept = "; ".join(f"{' and '.join(m.path for m in g)} ({tie})" for g, tie in zip(together, ties))
+        if split.split:
+            names = [" + ".join(m.path for m in g) for g in split.groups]
+            shown = ", ".join(names[:5]) + (f", … ({len(names) - 5} more)" if len(names) > 5 else "")
+            message = (f"{len(split.groups)} independent programs under {where} (modules defining PROC {entry}) "
+                       f"are checked as separate tasks: {shown}")
+            parts.append("split because none of them uses a name another one declares")
+            if together:
+                parts.append(f"kept together because they use each other's names: {kept}")
+        else:
+            message = (f"{len(split.mains)} modules under {where} define PROC {entry} but use each other's names, "
+                       f"so they are one program, checked as one task: {kept}")
+            parts.append(f"a task with more than one global PROC {entry} is rejected at load (ambiguous name)")
+        if split.joined_by_name:
+            parts.append(f"{split.joined_by_name} module(s) without {entry} joined the programs that use their "
+                         "names or whose names they use")
         if split.shared:
             parts.append(f"{len(split.shared)} module(s) without {entry} serve several programs")
         if split.orphans:

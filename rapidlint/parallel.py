@@ -9,7 +9,7 @@ of programs is split by where ``PROC main`` is defined), so a run goes in two st
    workers (the main process is worker 0) take one at a time from a shared queue, so a worker that meets dense
    code takes fewer chunks: text size alone balanced the corpus badly (one process parsed 40 % longer than the
    other). Each worker reads and parses its chunks, keeps the syntax trees and answers with each file's
-   :class:`~rapidlint.task.FileOutline` and the time its parse took.
+   :class:`~rapidlint.task_split.FileOutline` and the time its parse took.
 2. **check** — the main process forms the tasks from the outlines, exactly as the sequential run does, and groups
    tasks that share a file: a module serving two programs must have its suppressions and file-scope findings
    judged in one place. Groups are handed out largest first, each to the worker that would finish it soonest —
@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, Callable
 
-from rapidlint.task import FileOutline, Task, TaskShape
+from rapidlint.task import Task
+from rapidlint.task_split import FileOutline, TaskShape
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.config import Config

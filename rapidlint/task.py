@@ -11,11 +11,12 @@ tasks like this:
 4. Everything else given together — the files named on the command line, or the RAPID files under one directory
    argument — is one task.
 
-A group of kind 4 holding several modules that each define the entry routine (``PROC main``) is a directory of
-independent programs (an examples folder, a corpus): it is split into one task per such module, and a module
-without the entry routine joins the program(s) nearest to it in the directory tree — those sharing the longest
-common directory with it (so a ``lib/`` folder next to two programs serves both). One ``RL006`` info finding says
-that this happened.
+A group of kind 4 holding several modules that each define the entry routine (``PROC main``) may be a directory of
+independent programs (an examples folder, a corpus): it is split into the programs that do not use each other's
+names, and modules that reference each other stay one task (:mod:`rapidlint.task_split`). One ``RL006`` info
+finding says what was done and which names tie the modules kept together.
+
+A ``TASK<n>`` folder inside another one's tree (a backup copied into ``RAPID/TASK1/``) is a task of its own.
 
 Directories are searched recursively for ``.mod .modx .sys .sysx .prg`` (any case), skipping hidden directories
 and the configuration's ``exclude`` globs. A ``.mod`` that is not RAPID (``go.mod``, Modula-2, Fortran, AMPL) is
@@ -28,14 +29,13 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Literal, Mapping
+from typing import TYPE_CHECKING, Callable, Literal
 
-from rapidlint.context import ParsedFile
-from rapidlint.diagnostics import Location
 from rapidlint.source import PROGRAM_SUFFIXES, RAPID_SUFFIXES
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.config import Config
+    from rapidlint.context import ParsedFile
 
 Discovery = Literal["arguments", "directory", "pgf", "backup", "config", "split", "stdin"]
 
@@ -62,14 +62,14 @@ class Task:
     """
 
     name: str
-    files: list[ParsedFile]
+    files: list["ParsedFile"]
     entry: str = "main"
     discovery: Discovery = "arguments"
     shared: frozenset[str] = field(default_factory=frozenset)
     robotware: str = "6"
     root: str | None = None
 
-    def file(self, path: str) -> ParsedFile | None:
+    def file(self, path: str) -> "ParsedFile | None":
         for f in self.files:
             if f.path == path:
                 return f
@@ -220,19 +220,26 @@ class Discoverer:
 
     # ---------------------------------------------------------------------------------------------- backups
 
-    def _backup_task(self, task_dir: Path, out: Discovered) -> None:
+    def _backup_task(self, task_dir: Path, out: Discovered, backup_root: Path | None = None) -> None:
         files = []
+        nested: list[Path] = []
         for dirpath, dirnames, filenames in os.walk(task_dir):
-            dirnames[:] = sorted(n for n in dirnames if not n.startswith("."))
+            d = Path(dirpath)
+            # a TASK<n> folder wherever it sits (a backup copied into RAPID/TASK1/) is its own task
+            nested.extend(d / n for n in sorted(dirnames) if _TASK_DIR.fullmatch(n))
+            dirnames[:] = sorted(n for n in dirnames if not n.startswith(".") and not _TASK_DIR.fullmatch(n))
             for name in sorted(filenames):
                 path = Path(dirpath) / name
                 rp = _resolved(path)
                 if is_rapid_name(name) and rp not in self._claimed:
                     self._claimed.add(rp)
                     files.append(path)
-        backup_root = task_dir.parent.parent
+        if backup_root is None:
+            backup_root = task_dir.parent.parent
         out.plans.append(TaskPlan(f"{backup_root.name}/{task_dir.name}", files, "backup", task_dir,
                                   robotware=_backup_robotware(backup_root)))
+        for sub in nested:
+            self._backup_task(sub, out, backup_root)
 
     # ------------------------------------------------------------------------------------------------- .pgf
 
@@ -380,120 +387,6 @@ def foreign_reason(path: Path | str, text: str) -> str | None:
     return None
 
 
-# ------------------------------------------------------------------------------------------------ splitting
-
-
-@dataclass
-@dataclass(frozen=True)
-class FileOutline:
-    """What forming tasks needs to know of a parsed file — small enough to send between processes.
-
-    Attributes:
-        path: the display path.
-        module_names: module names as written.
-        procs: lower-case name → location of the name, for each PROC of the file.
-    """
-
-    path: str
-    module_names: tuple[str, ...]
-    procs: Mapping[str, Location]
-
-    @classmethod
-    def of(cls, pf: ParsedFile) -> "FileOutline":
-        procs: dict[str, Location] = {}
-        for r in pf.routines:
-            if r.kind == "PROC":
-                procs.setdefault(r.name.key, pf.location(r.name.span))
-        return cls(pf.path, tuple(pf.module_names), procs)
-
-
-@dataclass(frozen=True)
-class TaskShape:
-    """A task with its files named by display path, as :func:`split_programs` forms it."""
-
-    name: str
-    paths: tuple[str, ...]
-    entry: str
-    discovery: Discovery
-    shared: frozenset[str] = frozenset()
-    root: str | None = None
-
-
-@dataclass
-class SplitNote:
-    """What :func:`split_programs` did, for the RL006 finding."""
-
-    root: Path
-    mains: list[FileOutline]
-    shared: list[FileOutline]  # modules joined to more than one program
-    orphans: list[FileOutline]  # modules with no program nearby, checked per directory
-
-
-def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tuple[list[TaskShape], SplitNote | None]:
-    """One task for ``plan``, or one per module defining ``entry`` when there are several.
-
-    Only implicit groupings (``arguments``, ``directory``) are split; a .pgf, backup or configured task is what
-    the user declared it to be. Where a module without the entry routine goes:
-
-    * to the programs on its own branch of the directory tree (in its directory, above it or below it), the
-      nearest of them — ``lib.mod`` next to ``a.mod`` and ``b.mod`` serves both, ``prog/lib/util.mod`` serves
-      ``prog/main.mod``;
-    * otherwise to the programs sharing the longest common directory with it, if that directory lies below the
-      root of the search (``repo/lib/x.mod`` serves ``repo/prog/main.mod``);
-    * otherwise it is unrelated to every program (another repository in a collection): the modules of each such
-      directory form a task of their own.
-    """
-    key = entry.lower()
-    if plan.discovery in ("arguments", "directory"):
-        mains = [f for f in files if key in f.procs]
-    else:
-        mains = []
-    if len(mains) < 2:
-        return [TaskShape(plan.name, tuple(f.path for f in files), entry, plan.discovery, root=str(plan.root))], None
-    root_depth = len(_resolved(plan.root).parts) if _resolved(plan.root).is_dir() else len(_parts(str(plan.root)))
-    main_ids = {id(m) for m in mains}
-    members: dict[int, list[FileOutline]] = {id(m): [m] for m in mains}
-    main_dirs = {id(m): _parts(m.path) for m in mains}
-    shared: list[FileOutline] = []
-    orphans: dict[tuple[str, ...], list[FileOutline]] = {}
-    for f in files:
-        if id(f) in main_ids:
-            continue
-        fdir = _parts(f.path)
-        depth = {mid: _common_len(fdir, d) for mid, d in main_dirs.items()}
-        branch = [m for m in mains if depth[id(m)] in (len(fdir), len(main_dirs[id(m)]))]
-        candidates = branch or [m for m in mains if depth[id(m)] > root_depth]
-        if not candidates:
-            orphans.setdefault(fdir, []).append(f)
-            continue
-        best = max(depth[id(m)] for m in candidates)
-        nearest = [m for m in candidates if depth[id(m)] == best]
-        for m in nearest:
-            members[id(m)].append(f)
-        if len(nearest) > 1:
-            shared.append(f)
-    shared_paths = frozenset(f.path for f in shared)
-    order = {id(f): i for i, f in enumerate(files)}
-
-    def base_name(m: FileOutline) -> str:
-        return m.module_names[0] if m.module_names else Path(m.path).stem
-
-    counts: dict[str, int] = {}
-    for m in mains:
-        counts[base_name(m).lower()] = counts.get(base_name(m).lower(), 0) + 1
-    tasks = []
-    for m in mains:
-        name = base_name(m) if counts[base_name(m).lower()] == 1 else f"{base_name(m)} ({m.path})"
-        group = sorted(members[id(m)], key=lambda f: order[id(f)])
-        tasks.append(TaskShape(name, tuple(f.path for f in group), entry, "split",
-                               frozenset(f.path for f in group if f.path in shared_paths), root=str(plan.root)))
-    for group in orphans.values():
-        directory = str(Path(group[0].path).parent)
-        tasks.append(TaskShape(f"{directory} (no {entry})", tuple(f.path for f in group), entry, "split",
-                               root=directory))
-    return tasks, SplitNote(plan.root, mains, shared, [f for g in orphans.values() for f in g])
-
-
 # ---------------------------------------------------------------------------------------------------- helpers
 
 
@@ -537,8 +430,11 @@ def _dir_name(p: Path) -> str:
     return _resolved(p).name or str(p)
 
 
+_TASK_DIR = re.compile(r"task\d+", re.IGNORECASE)
+
+
 def _is_backup_task_dir(d: Path) -> bool:
-    return re.fullmatch(r"task\d+", d.name, re.IGNORECASE) is not None and d.parent.name.lower() == "rapid"
+    return _TASK_DIR.fullmatch(d.name) is not None and d.parent.name.lower() == "rapid"
 
 
 def _backup_robotware(backup_root: Path) -> str | None:

@@ -88,6 +88,7 @@ class TaskReferences:
             procedure, a PROC called in an expression, a routine or type read as data, CONNECT to a non-TRAP.
         io_calls: calls of routines that take signals or digital values, in source order.
         used_modules: ``id`` of every module some other module refers to.
+        module_links: ``(id(user), id(declaring module))`` for every module that refers to another one's name.
         uses: ``id(symbol)`` → number of references resolving to it.
         strings: lower-case values of the task's string literals that are valid RAPID names — a routine or data
             object named in a string may be used by name at run time (``%"pick"%``, ``CallByVar``, ``GetDataVal``).
@@ -103,6 +104,7 @@ class TaskReferences:
     uses: dict[int, int] = field(default_factory=dict)
     io_calls: list[IoCall] = field(default_factory=list)
     used_modules: set[int] = field(default_factory=set)
+    module_links: set[tuple[int, int]] = field(default_factory=set)
     strings: set[str] = field(default_factory=set)
     dynamic_calls: int = 0
     dynamic_data: int = 0
@@ -206,6 +208,7 @@ class _Walker:
         uses[id(sym)] = uses.get(id(sym), 0) + 1
         if sym.module is not None and sym.module is not self.module:
             out.used_modules.add(id(sym.module))
+            out.module_links.add((id(self.module), id(sym.module)))
         if role != TYPE and role != LABEL and not fits(role, sym):
             out.mismatched.append(Ref(name, role, sym, self.file, self.module, self.routine, node, call, arg,
                                       self.damaged))

@@ -232,8 +232,11 @@ def test_known_start_pose():
     assert lines(module("    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == [6]
     assert lines(module("    MoveJ pHome, v100, fine, tool0;\n    MoveL pWork, v100, fine, tool0;\n", data),
                  "RL283") == []
+    # any joint move first counts: to a computed target, or to a literal robtarget
     assert lines(module("    MoveJ Offs(pWork,0,0,9), v100, fine, tool0;\n    MoveL pWork, v100, fine, tool0;\n",
-                        data), "RL283") == [7]
+                        data), "RL283") == []
+    assert lines(module("    MoveJ [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v100, fine, tool0;\n"
+                        "    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    MoveL Offs(CRobT(),0,0,50), v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    External_Init;\n    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    init;\n    MoveL pWork, v100, fine, tool0;\n", data,

@@ -1,5 +1,6 @@
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation
+from rapidlint.semantic.names_refs import task_references
 from rapidlint.semantic.symbols import task_symbols
 
 
@@ -15,9 +16,10 @@ class AmbiguousGlobal(Rule):
     global names are taken for two versions of one module and reported once.
 
     An error when the task's modules are known (a controller backup's task, a .pgf, configured tasks, files named
-    together on the command line); a warning when rapidlint grouped the files from a directory (a repository, a
-    backup's HOME folder, modules joined to one of several programs), since the controller may never load them
-    together.
+    together on the command line) or when the two modules use each other's names — one refers to a name the
+    other declares, so they are one program however they were found; a warning when rapidlint only grouped the
+    files from a directory (a repository, a backup's HOME folder, modules joined to one of several programs) and
+    nothing ties the two, since the controller may never load them together.
 
     ## Why
     The controller refuses to load the second module ("ambiguous name").
@@ -52,6 +54,7 @@ class AmbiguousGlobal(Rule):
     def check(self, ctx):
         table = ctx.analysis(task_symbols)
         task = ctx.task
+        links = ctx.analysis(task_references).module_links
         own = {id(m) for m in ctx.file.modules}
         # Conflicts grouped by the pair of modules involved: (earlier module, later module) -> names.
         pairs: dict[tuple[int, int], list] = {}
@@ -71,7 +74,7 @@ class AmbiguousGlobal(Rule):
             if later_id not in own:
                 continue
             first, sym = conflicts[0]
-            severity = _severity(task)
+            severity = _severity(task, links, first.module, sym.module)
             if len(conflicts) >= _VARIANT_NAMES or later_id in same_name:
                 names = ", ".join(s.name for _, s in conflicts[:4]) + (" …" if len(conflicts) > 4 else "")
                 yield Violation(
@@ -99,8 +102,8 @@ class AmbiguousGlobal(Rule):
             yield Violation(
                 f"module {module.name.text} is also defined in {first_file.path}:"
                 f"{first_file.location(first_module.name.span).line}; a task cannot load two modules with one name",
-                module.name.span, severity=_severity(task),
-                hint=_hint(task, _severity(task)),
+                module.name.span, severity=_severity(task, links, first_module, module),
+                hint=_hint(task, _severity(task, links, first_module, module)),
                 related=((f"other module {first_module.name.text}", first_module.name.span, first_file),))
 
 
@@ -110,9 +113,10 @@ _VARIANT_NAMES = 3
 _AUTHORITATIVE = frozenset({"backup", "pgf", "config", "stdin", "arguments"})
 
 
-def _severity(task):
-    """Error when the task's modules are known; a warning when rapidlint grouped them from the directory tree."""
-    if task.discovery in _AUTHORITATIVE:
+def _severity(task, links, a, b):
+    """Error when the task's modules are known or the two modules use each other's names; a warning when
+    rapidlint grouped them from the directory tree and nothing ties them."""
+    if task.discovery in _AUTHORITATIVE or (id(a), id(b)) in links or (id(b), id(a)) in links:
         return None
     return Severity.warning
 

@@ -14,9 +14,11 @@ class NoKnownStartPose(Rule):
 
     ## What
     Following the entry routine (`main`) in program order, into the PROCs it calls, the first Cartesian path
-    move (MoveL, MoveC, TriggL, SearchL, …) comes before any MoveAbsJ or any MoveJ to a named CONST/PERS target.
-    A first linear move relative to the current position (`Offs(CRobT(), …)`) is accepted; nothing is reported
-    when a call to a routine outside the task (or a late-bound call) comes first.
+    move (MoveL, MoveC, TriggL, SearchL, …) comes before any joint move (MoveAbsJ, MoveJ, MoveExtJ …). Any joint
+    move counts, whatever its target — a named home, a literal robtarget, a parameter (`MoveJ Offs(pPick, 0, 0,
+    100)` before `MoveL pPick`): it brings the robot to a pose by a joint path, which is the idiom the rule asks
+    for. A first linear move relative to the current position (`Offs(CRobT(), …)`) is accepted; nothing is
+    reported when a call to a routine outside the task (or a late-bound call) comes first.
 
     ## Why
     After a stop, a program reset or a manual jog the robot starts from wherever it stands. A straight-line move
@@ -39,7 +41,9 @@ class NoKnownStartPose(Rule):
     severity = Severity.warning
     summary = "First linear move of the program not preceded by a move to a known position"
     scope = "task"
-    examples_pass = ("MODULE m\n  CONST jointtarget jHome := [[0,0,0,0,90,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n"
+    examples_pass = ("MODULE m\n  PROC main()\n    MoveJ [[500,0,600],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v200, "
+                     "fine, tool0;\n    MoveL Offs(CRobT(), 0, 0, -50), v100, fine, tool0;\n  ENDPROC\nENDMODULE\n",
+                     "MODULE m\n  CONST jointtarget jHome := [[0,0,0,0,90,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n"
                      "  CONST robtarget p10 := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n"
                      "  PROC main()\n    home;\n    MoveL p10, v200, fine, tool0;\n  ENDPROC\n"
                      "  PROC home()\n    MoveAbsJ jHome, v500, fine, tool0;\n  ENDPROC\nENDMODULE\n",)
@@ -87,11 +91,9 @@ def _first_motion(r: ast.Routine, file, types, visiting: set[int], depth: int):
                 kind = move_kind(site.key)
                 if kind == "absolute":
                     return ("known", site)
+                if kind == "joint":  # a joint path to some pose: the program's start pose is no longer unknown
+                    return ("known", site)
                 target = site.argument("ToPoint")
-                if kind == "joint":
-                    if target is not None and _named_target(target.value, types):
-                        return ("known", site)
-                    continue
                 if target is not None and mentions_call(target.value, frozenset({"crobt"})):
                     return ("known", site)  # a move relative to where the robot is
                 return ("linear", site)
@@ -104,20 +106,3 @@ def _first_motion(r: ast.Routine, file, types, visiting: set[int], depth: int):
     finally:
         visiting.discard(id(r))
 
-
-def _named_target(e, types) -> bool:
-    """A named CONST or PERS target (or an element of one), or VAR data declared with a value — also seen
-    through Offs/RelTool, whose result is a fixed displacement of such a target (MoveJ Offs(pPick, 0, 0, 100))."""
-    while True:
-        if isinstance(e, (ast.Index, ast.Component, ast.Paren)):
-            e = e.inner if isinstance(e, ast.Paren) else e.base
-        elif isinstance(e, ast.Call) and e.name.key in ("offs", "reltool") and e.args and e.args[0].value is not None:
-            e = e.args[0].value
-        else:
-            break
-    if not isinstance(e, ast.NameRef):
-        return False
-    sym = types.symbol_of(e)
-    if sym is None or sym.kind != "data":
-        return False
-    return sym.storage in ("CONST", "PERS") or getattr(sym.node, "init", None) is not None
