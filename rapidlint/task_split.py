@@ -5,22 +5,22 @@ examples folder, a collection of repositories — or one program whose modules h
 controller loads one task's modules together and resolves every name across them, so the question is which
 modules *use each other's names*:
 
-* modules that define the entry routine (``PROC main``) are programs. Two of them that use a name the other
-  declares (a call of its routine, a read of its data, its record type) are **one** task, whatever the number of
-  ``main``\\ s: then the duplicate ``main`` is reported as the ambiguous global the controller rejects at load
+* modules that define the entry routine (``PROC main``) are programs. Two of them on one branch of the tree
+  (one's directory contains the other's) that use a name the other declares (a call of its routine, a read of
+  its data, its record type) are **one** task, whatever the number of ``main``\\ s: then the duplicate ``main`` is reported as the ambiguous global the controller
+  rejects at load
   ("Global routine name main ambiguous"), LOCAL names used across them and PERS declared with two types are
   found, and no routine is called "never used" because its caller was checked elsewhere;
 * programs that use none of each other's names are independent and checked as separate tasks;
-* a module without the entry routine joins the programs whose modules use its names, and the program whose
-  names it uses (transitively: a helper of a helper); one that nobody uses and that uses nobody's names joins the
-  programs nearest to it in the directory tree — those on its own branch, else those sharing the longest
-  directory below the search root — or, with none nearby (another repository of a collection), forms a task of
-  its own with the modules of its directory.
+* a module without the entry routine may serve the programs nearest to it in the directory tree — those on
+  its own branch, else those sharing the longest directory below the search root; of these it joins the ones
+  whose modules use its names (transitively: a helper of a helper) or whose names it uses, and all of them when
+  names decide nothing. With no program nearby (another repository of a collection) it forms a task of its own
+  with the modules of its directory. A module that needs names of two programs on one branch ties them.
 
-Names only tie modules that could be one program: files on one branch of the tree (one's directory contains the
-other's), or sharing a directory below the search root — two repositories side by side in a corpus never tie,
-even when one uses a name (``pHome``) the other declares. A name declared by several candidate programs ties to
-none of them: any one of them could serve it.
+Programs in sibling folders never tie (``T_ROB_L/`` and ``T_ROB_R/`` are two tasks of one controller, which
+share data through PERS; two repositories of a corpus may both use ``pHome``). A name declared by several
+candidate programs ties to none of them: any one of them could serve it.
 
 The RL006 finding says what was done and why: which modules were kept together and the names that tie them, or
 that the programs were split because none uses another's names.
@@ -164,11 +164,10 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
     root_depth = len(root.parts) if root.is_dir() else len(_parts(str(plan.root)))
     dirs = {id(f): _parts(f.path) for f in files}
 
-    def related(a: FileOutline, b: FileOutline) -> bool:
-        """Could ``a`` and ``b`` be modules of one program (same branch, or a directory below the root)?"""
+    def same_branch(a: FileOutline, b: FileOutline) -> bool:
+        """One's directory contains the other's (or they share one)."""
         da, db = dirs[id(a)], dirs[id(b)]
-        common = _common_len(da, db)
-        return common in (len(da), len(db)) or common > root_depth
+        return _common_len(da, db) in (len(da), len(db))
 
     index = {id(m): i for i, m in enumerate(mains)}
     groups = _Groups(len(mains))
@@ -178,69 +177,77 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
         for name in f.declares:
             declared_by.setdefault(name, []).append(f)
 
-    def owner_main(user: FileOutline, name: str) -> FileOutline | None:
-        """The one program (main module) related to ``user`` that declares ``name``, if exactly one does."""
-        owners = [o for o in declared_by.get(name, ()) if o is not user and id(o) in index and related(user, o)]
+    def owner_main(user: FileOutline, name: str, allowed) -> FileOutline | None:
+        """The one program (main module) ``allowed`` for ``user`` that declares ``name``, if exactly one does."""
+        owners = [o for o in declared_by.get(name, ()) if o is not user and id(o) in index and allowed(o)]
         return owners[0] if len(owners) == 1 else None
 
-    # programs that use each other's names are one program
+    def tie(user: FileOutline, name: str, owner: FileOutline) -> None:
+        if groups.union(index[id(user)], index[id(owner)]) or len(ties) < 50:
+            ties.append(Tie(user.path, owner.declares.get(name, name), owner.path))
+
+    # Programs that use each other's names are one program. Only programs on one branch of the tree tie:
+    # sibling folders (T_ROB_L / T_ROB_R, two examples) are separate tasks even when one reads the other's data.
     for m in mains:
         for name in sorted(m.uses):
-            owner = owner_main(m, name)
-            if owner is not None and groups.union(index[id(m)], index[id(owner)]):
-                ties.append(Tie(m.path, owner.declares[name], owner.path))
-            elif owner is not None and len(ties) < 50:
-                ties.append(Tie(m.path, owner.declares[name], owner.path))
-
-    # modules without the entry routine: placed by names, both ways, until nothing changes
-    others = [f for f in files if id(f) not in index]
-    placed: dict[int, set[int]] = {}  # id(file) → group roots
-    for f in others:  # the programs whose names it uses tie together through it
-        needs = {}
-        for name in sorted(f.uses):
-            owner = owner_main(f, name)
+            owner = owner_main(m, name, lambda o: same_branch(m, o))
             if owner is not None:
-                needs.setdefault(index[id(owner)], name)
+                tie(m, name, owner)
+
+    # Modules without the entry routine. Each may serve only the programs nearest to it in the tree (see
+    # _nearest); among those, the ones that use its names or whose names it uses, else all of them.
+    others = [f for f in files if id(f) not in index]
+    near: dict[int, list[FileOutline]] = {id(f): _nearest(f, mains, dirs, root_depth) for f in others}
+    for f in others:  # a module that needs the names of two programs on one branch ties them
+        owners: list[tuple[FileOutline, str]] = []
+        for name in sorted(f.uses):
+            owner = owner_main(f, name, lambda o: o in near[id(f)])
+            if owner is not None and all(owner is not o for o, _ in owners):
+                owners.append((owner, name))
+        for (first, first_name), (other, name) in zip(owners, owners[1:]):
+            if same_branch(first, other) and groups.union(index[id(first)], index[id(other)]):
+                ties.append(Tie(f.path, first.declares[first_name], first.path))
+                ties.append(Tie(f.path, other.declares[name], other.path))
+    root_of = {id(m): groups.find(index[id(m)]) for m in mains}
+    placed: dict[int, set[int]] = {}  # id(file) → roots of the groups that use its names / whose names it uses
+    for f in others:
+        allowed = {root_of[id(m)] for m in near[id(f)]}
+        needs = {root_of[id(o)] for name in f.uses for o in declared_by.get(name, ())
+                 if id(o) in index and root_of[id(o)] in allowed}
         if needs:
-            first, *rest = needs.items()
-            for i, name in rest:
-                if groups.union(first[0], i):
-                    ties.append(Tie(f.path, mains[i].declares[name], mains[i].path))
-                    ties.append(Tie(f.path, mains[first[0]].declares[first[1]], mains[first[0]].path))
-            placed[id(f)] = {first[0]}
-    members_of = lambda: {id(m): groups.find(index[id(m)]) for m in mains}  # noqa: E731
+            placed[id(f)] = needs
     changed = True
-    while changed:
+    while changed:  # used by a program's module (a main, or a module already placed): joins that program
         changed = False
-        root_of = members_of()
         for f in others:
             if not f.declares:
                 continue
-            mine = {groups.find(i) for i in placed.get(id(f), ())}
+            allowed = {root_of[id(m)] for m in near[id(f)]}
+            mine = placed.get(id(f), set())
             users = set(mine)
             for g in files:
-                if g is f or g.uses.isdisjoint(f.declares) or not related(g, f):
+                if g is f or g.uses.isdisjoint(f.declares):
                     continue
                 if id(g) in root_of:
                     users.add(root_of[id(g)])
-                elif id(g) in placed:
-                    users.update(groups.find(i) for i in placed[id(g)])
+                else:
+                    users.update(placed.get(id(g), ()))
+            users &= allowed
             if users != mine:
                 placed[id(f)] = users
                 changed = True
-    joined_by_name = sum(1 for f in others if placed.get(id(f)))
+    joined_by_name = sum(1 for f in others if placed.get(id(f)) and
+                         placed[id(f)] != {root_of[id(m)] for m in near[id(f)]})
 
     # the groups, in the order of their first program
     roots: dict[int, list[FileOutline]] = {}
     for m in mains:
-        roots.setdefault(groups.find(index[id(m)]), []).append(m)
+        roots.setdefault(root_of[id(m)], []).append(m)
     members: dict[int, list[FileOutline]] = {r: list(ms) for r, ms in roots.items()}
     shared: list[FileOutline] = []
     orphans: dict[tuple[str, ...], list[FileOutline]] = {}
     for f in others:
-        targets = sorted({groups.find(i) for i in placed.get(id(f), ())})
-        if not targets:
-            targets = _nearest(f, mains, dirs, root_depth, groups, index)
+        targets = sorted(placed.get(id(f)) or {root_of[id(m)] for m in near[id(f)]})
         if not targets:
             orphans.setdefault(dirs[id(f)], []).append(f)
             continue
@@ -277,10 +284,10 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
     return tasks, note
 
 
-def _nearest(f: FileOutline, mains: list[FileOutline], dirs: dict[int, tuple[str, ...]], root_depth: int,
-             groups: _Groups, index: dict[int, int]) -> list[int]:
-    """Groups of the programs nearest to ``f`` in the directory tree (for a module tied to none by names): those on
-    its own branch (its directory, above or below), else those sharing the longest directory below the root."""
+def _nearest(f: FileOutline, mains: list[FileOutline], dirs: dict[int, tuple[str, ...]],
+             root_depth: int) -> list[FileOutline]:
+    """The programs nearest to ``f`` in the directory tree: those on its own branch (its directory, above or
+    below), else those sharing the longest directory below the root; none when only the root is shared."""
     fdir = dirs[id(f)]
     depth = {id(m): _common_len(fdir, dirs[id(m)]) for m in mains}
     branch = [m for m in mains if depth[id(m)] in (len(fdir), len(dirs[id(m)]))]
@@ -288,4 +295,4 @@ def _nearest(f: FileOutline, mains: list[FileOutline], dirs: dict[int, tuple[str
     if not candidates:
         return []
     best = max(depth[id(m)] for m in candidates)
-    return sorted({groups.find(index[id(m)]) for m in candidates if depth[id(m)] == best})
+    return [m for m in candidates if depth[id(m)] == best]
