@@ -99,5 +99,45 @@ class EndlessLoop(SimulationRule):
                     "reachable")
         span = where[1].span if where is not None else src.span
         file = where[0] if where is not None else None
+        outside = _external_inputs(ctx, where[0], where[1]) if where is not None else []
+        if outside:
+            names = ", ".join(f"`{n}`" for n in outside)
+            yield Violation(f"simulation limit: the {kind} waits for {names}, which nothing in the simulated task "
+                            f"or the cell changes, so the run stopped at its statement budget", span, file=file,
+                            severity=Severity.info, related=(("the simulation stopped here", src.span, None),),
+                            hint="on the controller another task, the I/O or the operator changes it; to simulate "
+                                 "the rest of the program, give the cell that signal (with an event) or set the "
+                                 "value before the loop")
+            return
         yield Violation(message, span, file=file, hint=hint, severity=Severity.error if busy else None,
                         related=(("the simulation stopped here", src.span, None),))
+
+
+def _external_inputs(ctx, file, loop) -> list[str]:
+    """Names in a WHILE condition that only something outside the simulation can change: PERS data that no
+    statement of the loop writes, and signal data the program declares itself (not a signal of the cell)."""
+    if not isinstance(loop, ast.While):
+        return []
+    from rapidlint.semantic.flow import iter_nodes, iter_statements
+    from rapidlint.semantic.types import task_types
+
+    types = ctx.analysis(task_types)
+    types.ensure(file)
+    written = set()
+    for s in iter_statements(loop.body):
+        if isinstance(s, ast.Assignment):
+            base = s.target
+            while isinstance(base, (ast.Index, ast.Component)):
+                base = base.base
+            if isinstance(base, ast.NameRef):
+                written.add(base.name.key)
+    out: list[str] = []
+    for node in iter_nodes(loop.condition):
+        if not isinstance(node, ast.NameRef) or node.name.key in written:
+            continue
+        sym = types.symbol_of(node)
+        if sym is None or sym.kind != "data":
+            continue
+        if (sym.storage == "PERS" or (sym.type or "").startswith("signal")) and sym.name not in out:
+            out.append(sym.name)
+    return out

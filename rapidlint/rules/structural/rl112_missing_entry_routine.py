@@ -1,5 +1,6 @@
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation
+from rapidlint.syntax import ast
 
 
 class MissingEntryRoutine(Rule):
@@ -8,7 +9,10 @@ class MissingEntryRoutine(Rule):
     ## What
     The controller starts a program at its entry routine, a PROC without parameters named `main` by default
     (configurable with `entry = "..."`). A task whose program modules (not system modules) define no such routine
-    cannot be started. Tasks made only of system modules or libraries are not reported.
+    cannot be started. Tasks made only of system modules, or of routines that neither move nor wait, are not
+    reported. A library — motion routines, but every PROC takes parameters or is called by another routine of
+    the task, so nothing could serve as an entry — is reported as info: it is meant to be loaded with a program
+    that calls it (a note that the entry is not here, not a defect).
 
     ## Why
     Generated programs sometimes name the routine `Main_Program` or put the motion in a PROC nobody calls.
@@ -34,7 +38,9 @@ class MissingEntryRoutine(Rule):
     scope = "task"
     examples_pass = ("MODULE m\n  PROC main()\n    Stop;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC run()\n    MoveJ [[500,0,500],[1,0,0,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], "
-                     "v100, fine, tool0;\n  ENDPROC\nENDMODULE\n",)
+                     "v100, fine, tool0;\n  ENDPROC\nENDMODULE\n",
+                     # a library of motion routines (info): every PROC takes parameters
+                     "MODULE lib\n  PROC GoTo(robtarget p)\n    MoveJ p, v100, fine, tool0;\n  ENDPROC\nENDMODULE\n")
 
     def check(self, ctx):
         entry = (getattr(ctx.config, "entry", None) or "main").lower()
@@ -50,9 +56,19 @@ class MissingEntryRoutine(Rule):
             return
         first = program_files[0]
         module = first.modules[0]
+        candidates = _entry_candidates(ctx.files)
+        if not candidates:
+            yield Violation(f"no PROC {entry}() here: a library (every PROC takes parameters or is called by "
+                            "another routine), to be loaded with the program that calls it", module.name.span,
+                            file=first, severity=Severity.info,
+                            hint=f"nothing to change if a program elsewhere calls these routines; to check them "
+                                 f"together, pass that program's files too (or set `entry`)")
+            return
+        names = ", ".join(r.name.text for r in candidates[:3])
         yield Violation(f"no PROC {entry}() in the program: the controller has nowhere to start",
                         module.name.span, file=first,
-                        hint=f"add `PROC {entry}()` calling the work routines, or set `entry` in the configuration")
+                        hint=f"add `PROC {entry}()` calling the work routines ({names} look like top-level "
+                             f"routines), or set `entry` in the configuration")
 
 
 _ACTIONS = ("movej", "movel", "movec", "moveabsj", "waittime", "waitdi", "setdo", "set ", "pulsedo")
@@ -61,3 +77,10 @@ _ACTIONS = ("movej", "movel", "movec", "moveabsj", "waittime", "waitdi", "setdo"
 def _looks_like_program(file) -> bool:
     text = file.text.lower()
     return any(a in text for a in _ACTIONS)
+
+
+def _entry_candidates(files) -> list:
+    """Parameterless PROCs that no routine of the task calls: what a program would start from."""
+    called = {c.name.key for f in files for c in f.program.nodes(ast.ProcCall)}
+    return [r for f in files if not f.is_system for r in f.routines
+            if r.kind == "PROC" and not r.params and r.name.key not in called]
