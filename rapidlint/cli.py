@@ -17,7 +17,7 @@ import os
 import sys
 from typing import Any, Sequence
 
-COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp")
+COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp", "view")
 SEVERITIES = ("error", "warning", "info", "hint", "never")
 
 EPILOG = """\
@@ -28,6 +28,7 @@ commands:
   plugins              list the loaded plugins
   cell-schema          print the JSON Schema of the cell description (--cell)
   mcp [--root DIR]     serve the Model Context Protocol over stdio (tools: validate_rapid, simulate_rapid, …)
+  view --cell CELL PROGRAM...  write a 3-D page of the simulated run (-o run.html; --png FILE for a picture)
 
 exit status: 0 clean, 1 findings at or above --fail-on, 2 usage/configuration/internal error
 """
@@ -105,7 +106,29 @@ def build_parser() -> argparse.ArgumentParser:
     mcp = sub.add_parser("mcp", help="serve the Model Context Protocol over stdio")
     mcp.add_argument("--root", default=".", help="the only directory whose files the tools may read (default: .)")
     mcp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
+    _add_view(sub)
     return parser
+
+
+def _add_view(sub) -> None:
+    """``rapidlint view`` (run by :mod:`rapidlint.view.command`, imported only then)."""
+    view = sub.add_parser(
+        "view", help="write a 3-D page (and a picture) of the simulated run",
+        description="Simulate the program in the cell and write one self-contained HTML page (three.js inlined, "
+                    "nothing fetched): the cell, the robot through the run, the TCP paths, the parts and the "
+                    "execution findings in place. --png renders it in headless Chromium.")
+    view.add_argument("paths", nargs="+", metavar="PROGRAM", help="the RAPID files (or directory) of one task")
+    view.add_argument("--cell", required=True, metavar="CELL.yaml", help="cell description")
+    view.add_argument("-o", "--output", metavar="FILE.html",
+                      help="the page to write (default: <first program>.html in the current directory, unless "
+                           "only --png is asked for)")
+    view.add_argument("--png", metavar="FILE.png", help="also write a screenshot of the page (headless Chromium)")
+    view.add_argument("--at", metavar="RLxxx|FILE:LINE|SECONDS",
+                      help="for --png: show the first finding of a rule, the first moment at a statement, or a time")
+    view.add_argument("--size", default="1400x800", metavar="WxH", help="--png picture size (default: 1400x800)")
+    view.add_argument("--entry", metavar="NAME", help="entry routine (default: main)")
+    view.add_argument("--config", metavar="FILE", help="use this configuration file")
+    view.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
 
 
 def _jobs(text: str) -> int:
@@ -221,6 +244,10 @@ def _dispatch(args: argparse.Namespace) -> int:
 
         serve(args.root, no_plugins=args.no_plugins)
         return 0
+    if command == "view":
+        from rapidlint.view.command import run as view
+
+        return view(args)
     raise AssertionError(command)  # pragma: no cover
 
 

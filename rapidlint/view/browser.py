@@ -1,0 +1,183 @@
+"""The view in headless Chromium: a screenshot of a page (``--png``), and the page opened for the tests.
+
+Playwright drives the system's Chromium (Debian's ``chromium`` package; ``RAPIDLINT_CHROMIUM`` names another
+binary); it never downloads a browser. Playwright rather than ``chromium --headless --screenshot``: the picture
+is taken when the page says its first frame is drawn (not after a guessed time budget), the page's errors come
+back as a message instead of a blank image, and ``--at`` is a call into the page (jump to a finding, a statement
+or a time) before the picture is taken. WebGL runs on SwiftShader, Chromium's software renderer, as there is no
+GPU in a headless run; the flags below ask for it explicitly.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterator
+
+from rapidlint.errors import RapidlintError
+
+BROWSER_PACKAGE = "chromium"  # Debian's package
+CANDIDATES = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
+# Safe for a headless run as root in a closed network: no sandbox (root), no GPU, no background connections.
+FLAGS = ("--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--use-angle=swiftshader", "--enable-unsafe-swiftshader")
+DEFAULT_SIZE = (1400, 800)
+READY_TIMEOUT_MS = 30_000
+
+
+class BrowserError(RapidlintError):
+    """No browser, no Playwright, or the page failed in the browser."""
+
+
+def find_browser() -> str | None:
+    """The Chromium binary to use, or None."""
+    env = os.environ.get("RAPIDLINT_CHROMIUM")
+    if env:
+        return env if Path(env).is_file() else None
+    for name in CANDIDATES:
+        found = shutil.which(name)
+        if found:
+            return found
+    return None
+
+
+def missing() -> str | None:
+    """Why no page can be rendered here (None when it can): the package to install."""
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        return "the Python package 'playwright' is not installed (pip install 'rapidlint[view]')"
+    if find_browser() is None:
+        return (f"no Chromium found: install Debian's '{BROWSER_PACKAGE}' package (apt-get install {BROWSER_PACKAGE}) "
+                "or set RAPIDLINT_CHROMIUM to a Chromium binary")
+    return None
+
+
+class Page:
+    """A page open in headless Chromium: the Playwright page and what the browser said (errors, warnings)."""
+
+    def __init__(self, page: Any):
+        self.page = page
+        self.console: list[tuple[str, str]] = []  # (type, text)
+        self.errors: list[str] = []  # uncaught exceptions and console errors
+        page.on("console", self._on_console)
+        page.on("pageerror", lambda exc: self.errors.append(f"uncaught: {exc}"))
+
+    def _on_console(self, msg: Any) -> None:
+        self.console.append((msg.type, msg.text))
+        if msg.type == "error":
+            self.errors.append(msg.text)
+
+    def call(self, expression: str, *args: Any) -> Any:
+        """Evaluate ``expression`` (a function of ``args`` when given) in the page."""
+        return self.page.evaluate(expression, *args) if args else self.page.evaluate(expression)
+
+    def wait_ready(self) -> None:
+        try:
+            self.page.wait_for_function("window.rapidlintView && (window.rapidlintView.ready || "
+                                        "window.rapidlintView.errors.length > 0)", timeout=READY_TIMEOUT_MS)
+        except Exception as exc:  # noqa: BLE001 - Playwright's timeout: say what the page said
+            raise BrowserError(f"the page did not draw within {READY_TIMEOUT_MS / 1000:.0f} s"
+                               + (f": {'; '.join(self.errors)}" if self.errors else f" ({exc})")) from None
+        errors = self.errors + list(self.call("window.rapidlintView.errors"))
+        if errors:
+            raise BrowserError("the page failed in the browser: " + "; ".join(errors))
+
+
+@contextmanager
+def open_page(html_path: str | Path, size: tuple[int, int] = DEFAULT_SIZE) -> Iterator[Page]:
+    """Open the page file in a fresh headless Chromium (own empty profile), wait until it has drawn."""
+    why = missing()
+    if why:
+        raise BrowserError(why)
+    from playwright.sync_api import Error as PlaywrightError
+    from playwright.sync_api import sync_playwright
+
+    url = Path(html_path).resolve().as_uri()
+    with tempfile.TemporaryDirectory(prefix="rapidlint-chromium-") as profile, sync_playwright() as pw:
+        try:
+            context = pw.chromium.launch_persistent_context(
+                profile, executable_path=find_browser(), headless=True, args=list(FLAGS),
+                viewport={"width": size[0], "height": size[1]}, offline=True)
+        except PlaywrightError as exc:
+            raise BrowserError(f"Chromium ({find_browser()}) did not start: {str(exc).splitlines()[0]}") from None
+        try:
+            page = Page(context.pages[0] if context.pages else context.new_page())
+            page.page.goto(url)
+            page.wait_ready()
+            yield page
+        finally:
+            context.close()
+
+
+# ----------------------------------------------------------------------------------------------------- --at
+
+_TIME = re.compile(r"^\s*(\d+(?:\.\d*)?|\.\d+)\s*s?\s*$", re.IGNORECASE)
+_CODE = re.compile(r"^\s*([A-Za-z]+\d+)\s*$")
+_STATEMENT = re.compile(r"^(.*):(\d+)\s*$")
+
+
+def resolve_at(data: dict[str, Any], at: str) -> tuple[str, Any]:
+    """What ``--at`` names in the run ``data``: ``("finding", index)``, ``("frame", index)`` or ``("time", s)``.
+
+    ``RL310``: the first finding of that rule; ``FILE:LINE`` or ``:LINE``: the first moment the run is at a
+    statement of that line (FILE may be the file name alone); a number with an optional ``s``: a time in seconds.
+    """
+    from rapidlint.errors import UsageError
+
+    m = _CODE.match(at)
+    if m:
+        code = m.group(1).upper()
+        for i, f in enumerate(data["findings"]):
+            if f["code"].upper() == code:
+                return "finding", i
+        shown = ", ".join(sorted({f["code"] for f in data["findings"]})) or "none"
+        raise UsageError(f"--at {at}: the run has no {code} finding (its findings: {shown})")
+    m = _TIME.match(at)
+    if m:
+        t = float(m.group(1))
+        if t > data["duration"] + 1e-9:
+            raise UsageError(f"--at {at}: the run lasts {data['duration']:.2f} s")
+        return "time", t
+    m = _STATEMENT.match(at)
+    if m:
+        name, line = m.group(1).strip(), int(m.group(2))
+        statements = data["statements"]
+        for frame, s in enumerate(data["timeline"]["stmt"]):
+            if s is None:
+                continue
+            st = statements[s]
+            if st["line"] == line and (not name or st["path"] == name or Path(st["path"]).name == name
+                                       or st["path"].endswith("/" + name)):
+                return "frame", frame
+        raise UsageError(f"--at {at}: the run never executes a statement at that line")
+    raise UsageError(f"--at {at!r}: expected a rule code (RL310), FILE:LINE (or :LINE) or a time in seconds (8.3)")
+
+
+def show_at(page: Page, data: dict[str, Any], at: str | None) -> None:
+    """Move the page to what ``--at`` names (a finding is selected and the camera turns to it)."""
+    if not at:
+        return
+    kind, value = resolve_at(data, at)
+    if kind == "finding":
+        page.call("i => window.rapidlintView.selectFinding(i, 2600)", value)
+    elif kind == "frame":
+        page.call("f => window.rapidlintView.setTime(window.rapidlintView.data.timeline.t[f], f)", value)
+    else:
+        page.call("t => window.rapidlintView.setTime(t)", value)
+
+
+def render_png(html_path: str | Path, png_path: str | Path, data: dict[str, Any], *, at: str | None = None,
+               size: tuple[int, int] = DEFAULT_SIZE) -> dict[str, Any]:
+    """Screenshot of the page (the scene and the side panel) after ``--at``; returns the page's state."""
+    if at:
+        resolve_at(data, at)  # a bad --at is a usage error before any browser starts
+    with open_page(html_path, size) as page:
+        show_at(page, data, at)
+        page.call("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        page.page.screenshot(path=str(png_path))
+        return page.call("window.rapidlintView.state")

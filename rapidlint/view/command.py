@@ -1,0 +1,67 @@
+"""``rapidlint view --cell CELL.yaml PROGRAM... [-o run.html] [--png FILE [--at WHERE]]``.
+
+Writes the page (and the picture); the exit status is 0 whatever the program's findings (the page shows them),
+2 for bad usage, an input that cannot be read, or a browser that is missing or fails.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+# The command's arguments are defined in rapidlint.cli (the view is not imported until it runs).
+
+
+def _size(text: str) -> tuple[int, int]:
+    from rapidlint.errors import UsageError
+
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise UsageError(f"--size {text!r}: expected WIDTHxHEIGHT in pixels, e.g. 1400x800") from None
+    if not (200 <= w <= 8000 and 200 <= h <= 8000):
+        raise UsageError(f"--size {text!r}: width and height must be 200 to 8000 pixels")
+    return w, h
+
+
+def run(args: argparse.Namespace) -> int:
+    from rapidlint.errors import UsageError
+    from rapidlint.view.page import write_page
+    from rapidlint.view.run import simulate_paths
+
+    if args.at and not args.png:
+        raise UsageError("--at chooses the moment of the --png picture: give --png FILE.png too")
+    size = _size(args.size)
+    if args.config and not Path(args.config).is_file():
+        raise UsageError(f"{args.config}: configuration file not found (--config)")
+    t0 = time.perf_counter()
+    simulated = simulate_paths(args.paths, args.cell, entry=args.entry, config=args.config,
+                               no_plugins=args.no_plugins)
+    data = simulated.data()
+    if args.at:
+        from rapidlint.view.browser import resolve_at
+
+        resolve_at(data, args.at)
+    output = args.output
+    if output is None and not args.png:
+        output = Path(args.paths[0]).stem + ".html"
+    with tempfile.TemporaryDirectory(prefix="rapidlint-view-") as tmp:
+        page = Path(output) if output else Path(tmp) / "run.html"
+        size_bytes = write_page(data, page)
+        counts = {s: sum(1 for f in data["findings"] if f["severity"] == s) for s in ("error", "warning", "info")}
+        summary = ", ".join(f"{n} {s}{'s' if n != 1 else ''}" for s, n in counts.items() if n) or "no findings"
+        if output:
+            print(f"wrote {output} ({size_bytes / 1024:.0f} KiB, {len(data['timeline']['t'])} frames, "
+                  f"{data['duration']:.1f} s simulated, {summary}) in {time.perf_counter() - t0:.2f} s")
+        if args.png:
+            from rapidlint.view.browser import render_png
+
+            state = render_png(page, args.png, data, at=args.at, size=size)
+            where = state.get("statement") or {}
+            print(f"wrote {args.png} at {state['t']:.2f} s"
+                  + (f" ({where.get('path')}:{where.get('line')})" if where else ""))
+    sys.stdout.flush()
+    return 0
