@@ -88,30 +88,64 @@ class Page:
             raise BrowserError("the page failed in the browser: " + "; ".join(errors))
 
 
+class Browser:
+    """A headless Chromium with its own empty profile, offline; open pages with :meth:`open`. A context manager."""
+
+    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE):
+        self.size = size
+        self._pw: Any = None
+        self._context: Any = None
+        self._tmp: Any = None
+
+    def __enter__(self) -> "Browser":
+        why = missing()
+        if why:
+            raise BrowserError(why)
+        from playwright.sync_api import Error as PlaywrightError
+        from playwright.sync_api import sync_playwright
+
+        self._tmp = tempfile.TemporaryDirectory(prefix="rapidlint-chromium-")
+        self._pw = sync_playwright().start()
+        try:
+            self._context = self._pw.chromium.launch_persistent_context(
+                self._tmp.name, executable_path=find_browser(), headless=True, args=list(FLAGS),
+                viewport={"width": self.size[0], "height": self.size[1]}, offline=True)
+        except PlaywrightError as exc:
+            self.__exit__()
+            raise BrowserError(f"Chromium ({find_browser()}) did not start: {str(exc).splitlines()[0]}") from None
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        try:
+            if self._context is not None:
+                self._context.close()
+            if self._pw is not None:
+                self._pw.stop()
+        finally:
+            self._context = self._pw = None
+            if self._tmp is not None:
+                self._tmp.cleanup()
+                self._tmp = None
+
+    def open(self, html_path: str | Path, size: tuple[int, int] | None = None) -> Page:
+        """A new tab with the page file, once it has drawn its first frame (close it with ``page.page.close()``)."""
+        page = Page(self._context.new_page())
+        if size is not None:
+            page.page.set_viewport_size({"width": size[0], "height": size[1]})
+        page.page.goto(Path(html_path).resolve().as_uri())
+        try:
+            page.wait_ready()
+        except BrowserError:
+            page.page.close()
+            raise
+        return page
+
+
 @contextmanager
 def open_page(html_path: str | Path, size: tuple[int, int] = DEFAULT_SIZE) -> Iterator[Page]:
-    """Open the page file in a fresh headless Chromium (own empty profile), wait until it has drawn."""
-    why = missing()
-    if why:
-        raise BrowserError(why)
-    from playwright.sync_api import Error as PlaywrightError
-    from playwright.sync_api import sync_playwright
-
-    url = Path(html_path).resolve().as_uri()
-    with tempfile.TemporaryDirectory(prefix="rapidlint-chromium-") as profile, sync_playwright() as pw:
-        try:
-            context = pw.chromium.launch_persistent_context(
-                profile, executable_path=find_browser(), headless=True, args=list(FLAGS),
-                viewport={"width": size[0], "height": size[1]}, offline=True)
-        except PlaywrightError as exc:
-            raise BrowserError(f"Chromium ({find_browser()}) did not start: {str(exc).splitlines()[0]}") from None
-        try:
-            page = Page(context.pages[0] if context.pages else context.new_page())
-            page.page.goto(url)
-            page.wait_ready()
-            yield page
-        finally:
-            context.close()
+    """Open the page file in a fresh headless Chromium and wait until it has drawn."""
+    with Browser(size) as browser:
+        yield browser.open(html_path)
 
 
 # ----------------------------------------------------------------------------------------------------- --at
@@ -172,12 +206,20 @@ def show_at(page: Page, data: dict[str, Any], at: str | None) -> None:
 
 
 def render_png(html_path: str | Path, png_path: str | Path, data: dict[str, Any], *, at: str | None = None,
-               size: tuple[int, int] = DEFAULT_SIZE) -> dict[str, Any]:
-    """Screenshot of the page (the scene and the side panel) after ``--at``; returns the page's state."""
+               size: tuple[int, int] = DEFAULT_SIZE, browser: Browser | None = None) -> dict[str, Any]:
+    """Screenshot of the page (the scene and the side panel) after ``--at``; returns the page's state.
+
+    ``browser``: an open :class:`Browser` to use (else one is started for this picture)."""
     if at:
         resolve_at(data, at)  # a bad --at is a usage error before any browser starts
-    with open_page(html_path, size) as page:
+    if browser is None:
+        with Browser(size) as own:
+            return render_png(html_path, png_path, data, at=at, size=size, browser=own)
+    page = browser.open(html_path, size)
+    try:
         show_at(page, data, at)
         page.call("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         page.page.screenshot(path=str(png_path))
         return page.call("window.rapidlintView.state")
+    finally:
+        page.page.close()

@@ -130,6 +130,13 @@ def findings_json(trace: "Trace", diagnostics: "list[Diagnostic]", timeline: Tim
     for d in diagnostics:
         t, seg = _finding_time(trace, d)
         frame = timeline.frame_at(t) if t is not None else _first_frame_from(timeline, statements, d)
+        if seg is not None and frame is not None:  # the move's own frame, not an event at the same instant
+            own = (seg.index, statements.of(seg.source))
+            back = frame
+            while back > 0 and (timeline.seg[back], timeline.stmt[back]) != own and timeline.t[back] >= t - 1e-9:
+                back -= 1
+            if (timeline.seg[back], timeline.stmt[back]) == own:
+                frame = back
         if t is None and frame is not None:
             t = timeline.t[frame]
         pos = None

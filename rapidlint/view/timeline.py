@@ -69,13 +69,14 @@ class _Key:
     seg: int | None
     tool: str | None = None
     excess: tuple[float, ...] = ()
+    grip: int | None = None  # index in trace.grips of the event at this key
 
 
 @dataclass(slots=True)
 class Timeline:
     """Key frames (parallel lists) and the held parts' poses."""
 
-    t: list[float] = field(default_factory=list)
+    t: list[float] = field(default_factory=list)  # not rounded: findings look their frame up in these
     joints: list[list[float]] = field(default_factory=list)
     poses: list[list[float]] = field(default_factory=list)  # per frame: 7 bodies x 7 numbers, flat
     tcp: list[list[float]] = field(default_factory=list)
@@ -90,7 +91,7 @@ class Timeline:
         return max(0, bisect.bisect_right(self.t, time + 1e-9) - 1)
 
     def as_json(self) -> dict:
-        return {"t": self.t, "joints": self.joints, "poses": self.poses, "tcp": self.tcp, "stmt": self.stmt,
+        return {"t": [round(t, 4) for t in self.t], "joints": self.joints, "poses": self.poses, "tcp": self.tcp, "stmt": self.stmt,
                 "seg": self.seg, "tool": self.tool, "bad": self.bad_axes, "held": self.held,
                 "bodies": list(BODY_NAMES)}
 
@@ -110,9 +111,9 @@ def _keys(trace: "Trace", statements: Statements) -> list[_Key]:
             keys.append(_Key(seg.time_start + sample.s * dur, order, tuple(sample.joints), sample.tcp, stmt,
                              seg.index, seg.tool, tuple(sample.excess)))
             order += 1
-    for g in trace.grips:
+    for i, g in enumerate(trace.grips):
         keys.append(_Key(g.time, order, tuple(g.joints) if g.joints else None, g.tcp_world,
-                         statements.of(g.source), g.segment, g.tool))
+                         statements.of(g.source), g.segment, g.tool, grip=i))
         order += 1
     for ev in trace.io_events:
         keys.append(_Key(ev.time, order, None, None, statements.of(ev.source), None))
@@ -132,26 +133,19 @@ def build_timeline(trace: "Trace", statements: Statements) -> Timeline:
     robot = trace.robot
     base = trace.cell.robot.base.as_tuple()
     tframes = {seg.tool: seg.tcp for seg in trace.segments}
-    # Held intervals: grip time -> (part id, part pose in the TCP frame), until its release.
-    holds: list[tuple[float, float, int, Pose]] = []
-    open_grips: dict[int, tuple[float, Pose]] = {}
-    for g in trace.grips:
-        if g.part is None:
-            continue
-        if g.kind == "grip" and g.part_pose is not None:
-            open_grips[g.part] = (g.time, pose_mult(pose_inv(g.tcp_world), g.part_pose))
-        elif g.kind == "release" and g.part in open_grips:
-            t0, off = open_grips.pop(g.part)
-            holds.append((t0, g.time, g.part, off))
-    for pid, (t0, off) in open_grips.items():
-        holds.append((t0, float("inf"), pid, off))
-
     tl = Timeline()
     joints: tuple[float, ...] = tuple(trace.initial_joints)
     tool: str | None = trace.segments[0].tool if trace.segments else None
     stmt: int | None = None
     seg: int | None = None
+    holding: dict[int, Pose] = {}  # part id -> its pose in the TCP frame, from its grip until its release
     for k in _keys(trace, statements):
+        if k.grip is not None:
+            g = trace.grips[k.grip]
+            if g.part is not None and g.kind == "grip" and g.part_pose is not None:
+                holding[g.part] = pose_mult(pose_inv(g.tcp_world), g.part_pose)
+            elif g.part is not None and g.kind == "release":
+                holding.pop(g.part, None)
         if k.joints is not None and len(k.joints) == 6:
             joints = k.joints
         if k.tool is not None:
@@ -168,11 +162,10 @@ def build_timeline(trace: "Trace", statements: Statements) -> Timeline:
         for p in (*links, tool0):
             flat.extend(pose_list(p))
         held = None
-        for t0, t1, pid, off in holds:
-            if t0 <= k.t < t1:
-                held = [pid, pose_list(pose_mult(tcp, off))]
-                break
-        tl.t.append(round(k.t, 4))
+        for pid, off in holding.items():  # one part at a time: the tool holds one
+            held = [pid, pose_list(pose_mult(tcp, off))]
+            break
+        tl.t.append(k.t)
         tl.joints.append([round(v, JOINT_DIGITS) for v in joints])
         tl.poses.append(flat)
         tl.tcp.append([round(v, POS_DIGITS) for v in tcp[0]])

@@ -460,7 +460,8 @@
     return { pixels: px.length / 4, differ, colours: colours.size };
   }
 
-  Object.assign(view, { setTime, selectFinding, play, stop, overview, aim: (p, d) => aim(new THREE.Vector3(...p), d), pixelStats, frameAt });
+  const bodyPositions = () => bodies.map((b) => b.position.toArray());
+  Object.assign(view, { setTime, selectFinding, play, stop, overview, bodyPositions, aim: (p, d) => aim(new THREE.Vector3(...p), d), pixelStats, frameAt });
   overview();
   setTime(0);
 })();
