@@ -9,6 +9,8 @@ an IDE assistant then has these tools:
 ``simulate_rapid``
     Run the program in a cell: execution findings, how the run ended, the final joint values, where the parts
     ended up and the simulated cycle time.
+``render_run``
+    The 3-D view of that run (``rapidlint view``) as a PNG picture, at a finding, statement or time.
 ``explain_rule`` / ``list_rules``
     A rule's documentation and examples; the rules that are installed.
 ``build_correction_prompt``
@@ -46,7 +48,8 @@ _RAPIDLINT_TABLE = re.compile(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", re.MULT
 INSTRUCTIONS = (
     "rapidlint checks ABB RAPID robot programs. Call validate_rapid on every RAPID module you write and fix the "
     "findings (build_correction_prompt turns them into repair instructions). With a cell description, "
-    "simulate_rapid runs the program offline: reachability, joint limits, grips and releases, collisions. "
+    "simulate_rapid runs the program offline: reachability, joint limits, grips and releases, collisions; "
+    "render_run shows that run as a picture. "
     "explain_rule gives a rule's documentation."
 )
 
@@ -230,6 +233,20 @@ class RapidlintTools:
             final_joints_deg=_rounded(trace.final_joints, 6), cycle_time_s=round(float(trace.sim_time_s), 6),
             motion_segments=len(trace.segments), failed_segments=len(trace.failed_segments), parts=parts,
             notes=notes)
+
+    def render_run(self, cell: str, source: str | None = None, path: str | None = None, config: str | None = None,
+                   file_name: str | None = None, at: str | None = None) -> tuple[str, bytes]:
+        """The view of the run as ``(text, png bytes)`` (see :mod:`rapidlint.view.mcp_tool`)."""
+        if not cell or not cell.strip():
+            raise ToolInputError("render_run needs a cell description ('cell')")
+        from rapidlint.errors import RapidlintError
+        from rapidlint.view.mcp_tool import render_report
+
+        report = self._lint(source, path, cell, None, config, file_name)
+        try:
+            return render_report(report, at)  # reads only the report (its paths are relative to the root)
+        except RapidlintError as exc:  # no browser, a bad 'at', a task the view cannot show
+            raise ToolInputError(str(exc)) from None
 
     def explain_rule(self, rule: str) -> RuleDoc:
         registry = self.host.registry
@@ -581,6 +598,23 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
                        file_name: NameArg = None) -> SimulationResult:
         return guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
                                               file_name=file_name)
+
+    @server.tool(description="Render the simulated run in a cell as a PNG picture (the 3-D view of rapidlint view: "
+                             "cell, robot, TCP paths, parts, findings in place) at a finding, statement or time "
+                             "(default: the first error), with a text saying what it shows.",
+                 structured_output=False)
+    def render_run(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
+                   source: SourceArg = None, path: PathArg = None, config: ConfigArg = None,
+                   file_name: NameArg = None,
+                   at: Annotated[str | None, Field(description="What to show: a rule code (RL310), FILE:LINE or "
+                                                               "a time in seconds.", max_length=200)] = None
+                   ) -> list[Any]:
+        from mcp.server.mcpserver.utilities.types import Image
+        from mcp.types import TextContent
+
+        text, png = guarded(tools.render_run)(cell=cell, source=source, path=path, config=config,
+                                              file_name=file_name, at=at)
+        return [TextContent(type="text", text=text), Image(data=png, format="png")]
 
     @server.tool(description="The documentation of one rapidlint rule (by code such as RL204 or by name): what "
                              "it finds, why it matters, an example and how to fix it.")

@@ -19,7 +19,7 @@ from rapidlint.mcp_server import (  # noqa: E402
     CorrectionPrompt, RuleDoc, RuleList, SimulationResult, ValidationResult, build_server)
 
 REPO = Path(__file__).resolve().parents[2]
-TOOLS = {"validate_rapid", "simulate_rapid", "explain_rule", "list_rules", "build_correction_prompt"}
+TOOLS = {"validate_rapid", "simulate_rapid", "render_run", "explain_rule", "list_rules", "build_correction_prompt"}
 
 
 @pytest.fixture
@@ -61,6 +61,10 @@ def test_tool_list_with_schemas(root, golden):
     schemas = {}
     for t in tools:
         assert t.description and t.input_schema["type"] == "object"
+        if t.name == "render_run":  # returns content blocks (a picture and its text), not structured data
+            assert t.output_schema is None
+            schemas[t.name] = {"description": t.description, "inputSchema": t.input_schema}
+            continue
         assert t.output_schema is not None and t.output_schema["type"] == "object"
         schemas[t.name] = {"description": t.description, "inputSchema": t.input_schema, "outputSchema": t.output_schema}
     validate = schemas["validate_rapid"]["inputSchema"]["properties"]
