@@ -117,13 +117,13 @@
   // -------------------------------------------------------------------------------------------- the cell
   const layers = { paths: new THREE.Group(), targets: new THREE.Group(), frames: new THREE.Group(), findings: new THREE.Group() };
   Object.values(layers).forEach((g) => scene.add(g));
+  const sceneBoxes = [];
   for (const b of DATA.scene) {
     const mesh = withEdges(new THREE.Mesh(new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]), material(b.colour)), 0x555555);
     setPose(mesh, b.pose);
     mesh.name = "box:" + b.name;
     scene.add(mesh);
-    // a floor is drawn but does not decide the camera: it would make the cell a speck
-    if (b.size[0] * b.size[1] < 1.0e7) { grow(b.pose, Math.max(b.size[0], b.size[1], b.size[2]) / 2); }
+    sceneBoxes.push(b);
   }
   for (const f of DATA.frames) {
     const g = new THREE.Group();
@@ -277,6 +277,8 @@
   // ---------------------------------------------------------------------------------------------- camera
   for (let i = 0; i < 7; i++) grow(TL.poses[0].slice(i * 7, i * 7 + 3), 200);
   grow(DATA.robot.base, 300);
+  // The camera frames the run (robot, paths, parts); the cell's boxes only when the run moved nothing.
+  if (!DATA.segments.length) for (const b of sceneBoxes) if (b.size[0] * b.size[1] < 1.0e7) grow(b.pose, Math.max(...b.size) / 2);
   if (!isFinite(bounds.min[0])) { bounds.min = [-1000, -1000, -500]; bounds.max = [1000, 1000, 1500]; }
   const centre = new THREE.Vector3((bounds.min[0] + bounds.max[0]) / 2, (bounds.min[1] + bounds.max[1]) / 2, (bounds.min[2] + bounds.max[2]) / 2);
   const radius = 0.5 * Math.hypot(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]);
