@@ -1,0 +1,48 @@
+"""``rapidlint view`` on the command line: the page is written, bad usage exits 2 with a message."""
+
+from __future__ import annotations
+
+import pytest
+
+from rapidlint.cli import main
+from tests.view.conftest import CELL, GREEN
+
+
+def test_writes_the_page(tmp_path, capsys):
+    out = tmp_path / "run.html"
+    assert main(["view", "--cell", str(CELL), str(GREEN), "-o", str(out)]) == 0
+    text = out.read_text(encoding="utf-8")
+    assert text.startswith("<!DOCTYPE html>") and 'id="run-data"' in text and "three.js authors" in text
+    said = capsys.readouterr().out
+    assert f"wrote {out}" in said and "1 error" in said
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--at", "RL310"], "--at chooses the moment of the --png picture"),
+    (["--png", "x.png", "--at", "RL999"], "the run has no RL999 finding"),
+    (["--png", "x.png", "--at", "nowhere"], "expected a rule code"),
+    (["--png", "x.png", "--size", "big"], "--size 'big'"),
+])
+def test_bad_usage_exits_2(tmp_path, capsys, monkeypatch, argv, message):
+    monkeypatch.chdir(tmp_path)
+    assert main(["view", "--cell", str(CELL), str(GREEN), *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_missing_inputs_exit_2(tmp_path, capsys):
+    assert main(["view", "--cell", str(tmp_path / "none.yaml"), str(GREEN), "-o", str(tmp_path / "a.html")]) == 2
+    assert "no such file (--cell)" in capsys.readouterr().err
+    assert main(["view", "--cell", str(CELL), str(tmp_path / "none.mod"), "-o", str(tmp_path / "a.html")]) == 2
+    assert "no such file or directory" in capsys.readouterr().err
+
+
+def test_check_does_not_import_the_view():
+    import subprocess
+    import sys
+
+    code = ("import sys; from rapidlint.cli import main; main(['check', '-q', '" + str(GREEN) + "']); "
+            "print(sorted(m for m in sys.modules if m.startswith('rapidlint.view') or m.startswith('playwright')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False).stdout
+    assert out.strip().splitlines()[-1] == "[]"
