@@ -27,7 +27,7 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
-from rapidlint.diagnostics import Diagnostic, Severity
+from rapidlint.diagnostics import Diagnostic, Severity, Tier
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.catalog import Catalog
@@ -67,7 +67,7 @@ _SEVERITY_ORDER = ("error", "warning", "info", "hint")
 
 def build_prompt(source: str, report: "Report | Sequence[Diagnostic]", *, task: Any = None, cell: Any = None,
                  path: str | None = None, catalog: "Catalog | None" = None, robotware: str | None = None,
-                 include_program: bool = True, min_severity: str = "warning") -> str:
+                 include_program: bool = True, min_severity: str = "warning", picture_tool: str | None = None) -> str:
     """The correction prompt for one module.
 
     Args:
@@ -82,6 +82,8 @@ def build_prompt(source: str, report: "Report | Sequence[Diagnostic]", *, task: 
         include_program: put the program into the prompt (a chat that already holds it may leave it out).
         min_severity: the lowest severity listed as a numbered finding to fix; findings below it (by default
             info and hint: a cycle-time estimate, an assumption) are listed briefly as notes.
+        picture_tool: the name of a tool that shows the simulated run as a picture (the MCP server's
+            ``render_run``); when given and a finding comes from the simulation, the prompt says it can be called.
     """
     diagnostics = list(report.diagnostics if hasattr(report, "diagnostics") else report)
     path = path if path is not None else _pick_path(source, diagnostics, report)
@@ -109,6 +111,10 @@ def build_prompt(source: str, report: "Report | Sequence[Diagnostic]", *, task: 
             version = getattr(catalog, "robotware", None)
             out += ["", f"Reference (RAPID built-ins{f', RobotWare {version}' if version else ''}):"]
             out += [f"  {g}" for g in grounding]
+        simulated = [d.code for d in actionable if d.tier is Tier.execution]
+        if picture_tool and simulated:
+            out += ["", f"To see a simulation finding in the cell, call {picture_tool} with the same program and cell "
+                        f"and at={simulated[0]} (a picture of the robot, the paths and the parts at that moment)."]
     if notes:
         out += ["", "Notes (no change needed unless the task asks for it):", *_notes_section(notes)]
     if cell is not None:

@@ -296,7 +296,8 @@ class RapidlintTools:
             task_text = (task or "").strip() + ("\n\n" if task else "") + "Specification:\n" + "\n".join(
                 f"  {line}" for line in spec_text.splitlines())
         catalog = captured["linter"].catalog_for(report_robotware(report, prompt_path))
-        prompt = build_prompt(text, report, task=task_text, cell=cell_value, path=prompt_path, catalog=catalog)
+        prompt = build_prompt(text, report, task=task_text, cell=cell_value, path=prompt_path, catalog=catalog,
+                              picture_tool="render_run" if cell_value is not None else None)
         shown = [d for d in actionable_diagnostics(report.diagnostics)
                  if d.location.path == prompt_path and d.severity.value in ("error", "warning")]
         return CorrectionPrompt(prompt=prompt, clean=not shown, findings=len(shown))

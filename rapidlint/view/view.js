@@ -181,6 +181,7 @@
   // -------------------------------------------------------------------------------------- paths, targets
   const KIND_COLOUR = { joint: 0x3b7dd8, linear: 0x1f9e5a, circular: 0x8e44c9 };
   const seenTargets = new Set();
+  const labelled = new Set();
   for (const seg of DATA.segments) {
     if (seg.path.length >= 2) {
       const pts = [];
@@ -203,6 +204,8 @@
         new THREE.MeshBasicMaterial({ color: seg.status !== "ok" ? 0xe0302a : (KIND_COLOUR[seg.kind] || 0x666666) }));
       dot.position.set(...seg.target.pos);
       layers.targets.add(dot);
+      if (labelled.has(seg.target.name)) continue;  // one label per name: Offs(pTop, ...) repeats for every block
+      labelled.add(seg.target.name);
       const l = label(seg.target.name, "#333", 42);
       l.position.set(seg.target.pos[0] + 12, seg.target.pos[1] + 12, seg.target.pos[2] + 12);
       layers.targets.add(l);
@@ -268,7 +271,8 @@
     m.position.set(...f.pos);
     m.name = "finding:" + i;
     layers.findings.add(m);
-    const l = label(f.code, "#" + (SEV_COLOUR[f.severity] || 0x888888).toString(16).padStart(6, "0"), 80);
+    const l = label(f.code, "#" + (SEV_COLOUR[f.severity] || 0x888888).toString(16).padStart(6, "0"),
+      f.severity === "error" || f.severity === "warning" ? 80 : 45);
     l.position.set(f.pos[0] + 35, f.pos[1] + 35, f.pos[2] + 35);
     layers.findings.add(l);
     markers.push(m);

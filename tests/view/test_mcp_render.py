@@ -57,3 +57,19 @@ def test_render_run_bad_at_is_a_tool_error(root):
 def test_render_run_needs_a_cell(root):
     _, result = _call(root, {"path": "seed/green_release_offset.mod", "cell": " "})
     assert result.is_error and "needs a cell" in result.content[0].text
+
+
+def test_correction_prompt_points_at_render_run(root):
+    from mcp import Client
+
+    from rapidlint.mcp_server import build_server
+
+    async def main():
+        async with Client(build_server(root)) as client:
+            with_cell = await client.call_tool("build_correction_prompt", {
+                "path": "seed/green_release_offset.mod", "cell": "cells/seed.yaml"})
+            without = await client.call_tool("build_correction_prompt", {"path": "seed/green_release_offset.mod"})
+            return with_cell, without
+    with_cell, without = anyio.run(main)
+    assert "call render_run with the same program and cell and at=RL310" in with_cell.structured_content["prompt"]
+    assert "render_run" not in without.structured_content["prompt"]
