@@ -31,6 +31,7 @@ class UnknownFunction(Rule):
     tier = Tier.semantic
     severity = Severity.error
     fixable = True
+    partial_routines = True
     summary = "Call of a function that does not exist"
     examples_pass = ("MODULE m\n  VAR signaldi diPart;\n  PROC main()\n    IF DInput(diPart) = 1 THEN\n"
                      "      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n",)

@@ -30,6 +30,7 @@ class TooManyArguments(Rule):
     tier = Tier.semantic
     severity = Severity.error
     fixable = True
+    partial_routines = True
     summary = "More positional arguments than the routine's required parameters"
     examples_pass = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \" \\Num:=3;\n  ENDPROC\nENDMODULE\n",)
     examples_fail = ("MODULE m\n  PROC main()\n    TPWrite \"Count: \", 3;\n  ENDPROC\nENDMODULE\n",)
