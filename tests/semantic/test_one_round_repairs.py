@@ -101,6 +101,13 @@ def test_unknown_optional_is_the_nearest_by_name_and_type():
     assert only(found, "RL240").hint == "write `\\WObj:=wobjRack`"
 
 
+def test_a_wait_whose_maxtime_is_misnamed_is_one_finding():
+    for body, code in (("    WaitDI diPart, 1 \\Timeout:=5;\n", "RL240"), ("    WaitDI diPart, 1, 5;\n", "RL242")):
+        report = lint_source(HEAD + body + "  ENDPROC\nENDMODULE\n", "m.mod")
+        codes = [d.code for d in report.diagnostics if d.severity.value in ("error", "warning")]
+        assert code in codes and "RL282" not in codes  # the repair gives it its \MaxTime
+
+
 def test_a_type_error_alone_stays_a_type_error():
     text, found = run("    MoveL p, 100, z10, tGrip;\n")
     d = only(found, "RL253")

@@ -42,7 +42,7 @@ class WaitWithoutMaxTime(Rule):
         for site in types.calls_in(ctx.file):
             if site.key not in _WAITS or site.signature is None or not site.signature.builtin:
                 continue
-            if site.has_argument("MaxTime"):
+            if site.has_argument("MaxTime") or _renamed_to_maxtime(site):
                 continue
             if site.key == "waituntil":
                 cond = site.argument("Cond")
@@ -52,3 +52,11 @@ class WaitWithoutMaxTime(Rule):
                             site.node.span,
                             hint=f"add \\MaxTime:=<seconds> and handle ERR_WAIT_MAXTIME in an ERROR handler "
                                  f"(or use \\TimeFlag), e.g. `{site.name} … \\MaxTime:=10;`")
+
+
+def _renamed_to_maxtime(site) -> bool:
+    """``WaitDI di, 1 \\Timeout:=5`` or ``WaitDI di, 1, 5``: RL240/RL242 already say to write ``\\MaxTime:=5``;
+    one defect, one finding."""
+    problems = site.binding.problems if site.binding is not None else ()
+    return any(p.kind in ("unknown", "too-many") and p.fix is not None
+               and any("MaxTime" in e.content for e in p.fix.edits) for p in problems)
