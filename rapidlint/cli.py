@@ -17,7 +17,7 @@ import os
 import sys
 from typing import Any, Sequence
 
-COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp")
+COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp", "init")
 SEVERITIES = ("error", "warning", "info", "hint", "never")
 RAPID_NAMES = ("*.mod", "*.modx", "*.sys", "*.sysx", "*.prg", "*.pgf")
 
@@ -29,6 +29,7 @@ commands:
   plugins              list the loaded plugins
   cell-schema          print the JSON Schema of the cell description (--cell)
   mcp [--root DIR]     serve the Model Context Protocol over stdio (tools: validate_rapid, simulate_rapid, …)
+  init                 write a commented starter configuration ([tool.rapidlint] in pyproject.toml)
 
 exit status: 0 clean, 1 findings at or above --fail-on, 2 usage/configuration/internal error
 """
@@ -108,6 +109,14 @@ def build_parser() -> argparse.ArgumentParser:
     plugins.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
 
     sub.add_parser("cell-schema", help="print the JSON Schema of the cell description")
+    init = sub.add_parser("init", help="write a commented starter configuration",
+                          description="Append a commented [tool.rapidlint] section to ./pyproject.toml (or write "
+                                      "./rapidlint.toml when there is no pyproject.toml). Every setting is commented "
+                                      "out, so nothing changes until you edit it. An existing configuration is never "
+                                      "changed.")
+    init.add_argument("--rapidlint-toml", action="store_true",
+                      help="write rapidlint.toml even when pyproject.toml exists")
+    init.add_argument("--stdout", action="store_true", help="print the section instead of writing a file")
     mcp = sub.add_parser("mcp", help="serve the Model Context Protocol over stdio")
     mcp.add_argument("--root", default=".", help="the only directory whose files the tools may read (default: .)")
     mcp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
@@ -236,6 +245,8 @@ def _dispatch(args: argparse.Namespace) -> int:
         return _plugins(args)
     if command == "cell-schema":
         return _cell_schema()
+    if command == "init":
+        return _init(args)
     if command == "mcp":
         from rapidlint.mcp_server import serve
 
@@ -297,7 +308,8 @@ def _check(args: argparse.Namespace) -> int:
 
     overrides = Overrides(
         select=selectors["--select"] if args.select else None, extend_select=selectors["--extend-select"],
-        ignore=selectors["--ignore"], fail_on=args.fail_on, min_severity=args.min_severity, robotware=args.robotware, entry=args.entry,
+        ignore=selectors["--ignore"], fail_on=args.fail_on, min_severity=args.min_severity,
+        robotware=args.robotware, entry=args.entry,
         io=absolute(args.io), cell=absolute(args.cell), spec=absolute(args.spec))
     if args.config and not Path(args.config).is_file():
         raise UsageError(f"{args.config}: configuration file not found (--config)")
@@ -364,6 +376,12 @@ def _output(args, report, formatter, fail_on: str, *, stdin: bool, stream=None) 
 
 def _finish_fix(args, result, formatter, fail_on: str, *, stdin: bool, original: bytes | None = None) -> int:
     report = result.report
+    withheld = [d for d in report.diagnostics if d.fix_withheld]
+    if not args.quiet:
+        for d in withheld:  # say exactly which fix was not applied, and why
+            loc = d.location
+            print(f"rapidlint: {loc.path}:{loc.line}:{loc.column}: {d.code} not fixed: {d.fix_withheld}",
+                  file=sys.stderr)
     if args.diff:
         for error in report.errors:
             _err(error)
@@ -373,8 +391,9 @@ def _finish_fix(args, result, formatter, fail_on: str, *, stdin: bool, original:
             return 2
         if not args.quiet:
             n = result.applied
-            print(f"Would fix {n} problem{'s' if n != 1 else ''}." if n else "No fixes available.",
-                  file=sys.stderr)
+            held = f" ({len(withheld)} withheld, see above)" if withheld else ""
+            print((f"Would fix {n} problem{'s' if n != 1 else ''}{held}." if n
+                   else f"No fixes available{held}."), file=sys.stderr)
         return 1 if result.changed else 0
     if stdin:
         # The fixed text goes to standard output (for editors); the findings that remain go to stderr.
@@ -543,6 +562,34 @@ def _plugins(args: argparse.Namespace) -> int:
         if not any(error.plugin == i.name and i.error == error.message for i in infos):
             _err(str(error))
     return 2 if host.errors else 0
+
+
+def _init(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from rapidlint.config import _has_rapidlint_table
+    from rapidlint.config_doc import starter
+    from rapidlint.errors import UsageError
+
+    pyproject, own = Path("pyproject.toml"), Path("rapidlint.toml")
+    use_pyproject = pyproject.is_file() and not args.rapidlint_toml
+    text = starter(pyproject=use_pyproject)
+    if args.stdout:
+        sys.stdout.write(text)
+        return 0
+    if own.exists():
+        raise UsageError(f"{own}: a configuration exists already; nothing was changed")
+    if use_pyproject:
+        if _has_rapidlint_table(pyproject):
+            raise UsageError(f"{pyproject}: has a [tool.rapidlint] section already; nothing was changed")
+        old = pyproject.read_text(encoding="utf-8")
+        sep = "" if not old or old.endswith("\n\n") else ("\n" if old.endswith("\n") else "\n\n")
+        pyproject.write_text(old + sep + text, encoding="utf-8")
+        print(f"Added a commented [tool.rapidlint] section to {pyproject}.")
+        return 0
+    own.write_text(text, encoding="utf-8")
+    print(f"Wrote {own} (every setting commented out).")
+    return 0
 
 
 def _cell_schema() -> int:

@@ -20,9 +20,14 @@ Example (``pyproject.toml``)::
     external = ["SharedData"]        # modules/symbols loaded on the controller but not in this repository
     cell = "cell/cell.yaml"
     jobs = 1                         # `rapidlint check` in one process (default 0: one per core)
+    severity = { RL282 = "info" }    # a rule's findings at another severity
+    min-severity = "warning"         # do not report infos and hints
 
-    [tool.rapidlint.rules.line-too-long]
-    max = 120
+    [tool.rapidlint.rules.non-unit-quaternion]
+    tolerance = 0.001
+
+Every key, its type, default and an example: docs/configuration.md, generated from these models by
+:mod:`rapidlint.config_doc` (``rapidlint init`` writes a commented starter section).
 """
 
 from __future__ import annotations
@@ -48,8 +53,10 @@ class TaskTable(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    files: list[str] = Field(min_length=1)
-    entry: str | None = None
+    files: list[str] = Field(min_length=1, description="Paths or globs of the task's files.",
+                             examples=[["RAPID/TASK1/**/*.mod"]])
+    entry: str | None = Field(default=None, description="The task's entry routine (default: `entry`).",
+                              examples=["main"])
 
 
 class Config(BaseModel):
@@ -80,25 +87,60 @@ class Config(BaseModel):
 
     model_config = ConfigDict(extra="forbid", validate_assignment=False)
 
-    select: list[str] | None = None
-    extend_select: list[str] = Field(default_factory=list)
-    ignore: list[str] = Field(default_factory=list)
-    per_file_ignores: dict[str, list[str]] = Field(default_factory=dict)
-    exclude: list[str] = Field(default_factory=list)
-    fail_on: FailOn = "error"
-    severity: dict[str, SeverityName] = Field(default_factory=dict)
-    min_severity: SeverityName = "hint"
-    robotware: Literal["6", "7"] | None = None
-    entry: str = Field(default="main", pattern=r"^[A-Za-z][A-Za-z0-9_]*$")
-    tasks: dict[str, TaskTable] = Field(default_factory=dict)
-    external: list[str] = Field(default_factory=list)
-    io: str | None = None
-    cell: str | None = None
-    spec: str | None = None
-    output_format: str | None = None
-    jobs: int | None = Field(default=None, ge=0)
-    rules: dict[str, dict[str, Any]] = Field(default_factory=dict)
-    plugins: dict[str, dict[str, Any]] = Field(default_factory=dict)
+    select: list[str] | None = Field(
+        default=None, description="Rules to run: codes, prefixes (`RL2`), rule names or `ALL`. Default: every "
+        "rule that is enabled by default.", examples=[["ALL"]])
+    extend_select: list[str] = Field(
+        default_factory=list, description="Rules to run in addition to `select` (e.g. a plugin's rules that are "
+        "off by default).", examples=[["RL2"]])
+    ignore: list[str] = Field(
+        default_factory=list, description="Rules not to run (the most specific selector wins over `select`).",
+        examples=[["RL3", "RL282"]])
+    per_file_ignores: dict[str, list[str]] = Field(
+        default_factory=dict, description="Glob → rules not to run in matching files (a glob without `/` matches "
+        "the file name).", examples=[{"legacy/*.mod": ["RL2"]}])
+    exclude: list[str] = Field(
+        default_factory=list, description="Globs of files and directories that a directory search skips (files "
+        "named on the command line are always checked).", examples=[["backup/**", "*_old.mod"]])
+    fail_on: FailOn = Field(
+        default="error", description="Lowest severity that makes the exit status 1 (`never`: always 0 unless a "
+        "usage or internal error).", examples=["warning"])
+    severity: dict[str, SeverityName] = Field(
+        default_factory=dict, description="Selector → the severity its findings get (the most specific selector "
+        "wins).", examples=[{"RL282": "info", "RL2": "warning"}])
+    min_severity: SeverityName = Field(
+        default="hint", description="Findings below this severity are not reported (the summary line counts them).",
+        examples=["warning"])
+    robotware: Literal["6", "7"] | None = Field(
+        default=None, description="RobotWare major version. Default: detected per task (`.modx`/`.sysx` files or a "
+        "RobotWare 7 backup → 7, else 6).", examples=["7"])
+    entry: str = Field(default="main", pattern=r"^[A-Za-z][A-Za-z0-9_]*$",
+                       description="The entry routine of a task.", examples=["main"])
+    tasks: dict[str, TaskTable] = Field(
+        default_factory=dict, description="Tasks defined explicitly: name → files (paths or globs) and entry "
+        "routine, instead of one task per directory.",
+        examples=[{"T_ROB1": {"files": ["RAPID/TASK1/**/*.mod"], "entry": "main"}}])
+    external: list[str] = Field(
+        default_factory=list, description="Modules or names that exist on the controller although no file here "
+        "declares them.", examples=[["SharedData", "tGripper"]])
+    io: str | None = Field(default=None, description="The controller's I/O configuration (EIO.cfg): signal names "
+                           "and kinds are checked against it.", examples=["config/EIO.cfg"])
+    cell: str | None = Field(default=None, description="The cell description (YAML): enables the execution tier.",
+                             examples=["cell/cell.yaml"])
+    spec: str | None = Field(default=None, description="The task specification (what the program must do).",
+                             examples=["spec.toml"])
+    output_format: str | None = Field(
+        default=None, description="Default `--output-format` (from the configuration of the first path).",
+        examples=["concise"])
+    jobs: int | None = Field(default=None, ge=0, description="Default `--jobs` of `rapidlint check` (0: one process "
+                             "per core; 1: one process), from the configuration of the first path.", examples=[1])
+    rules: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="Rule name → its options (see the rule options below).",
+        examples=[{"non-unit-quaternion": {"tolerance": 0.001}}])
+    plugins: dict[str, dict[str, Any]] = Field(
+        default_factory=dict, description="Plugin section → its options (validated by the plugin that reads it; "
+        "the example is the section of plugins/rapidlint-plugin-example).",
+        examples=[{"naming": {"robtarget_prefix": "p"}}])
 
     _path: str | None = PrivateAttr(default=None)
     _root: Path = PrivateAttr(default_factory=Path.cwd)

@@ -93,6 +93,8 @@ class Diagnostic(_Model):
     routine: str | None = None
     fix: Fix | None = None
     related: tuple[Related, ...] = ()
+    # Why the rule's fix is not offered here (the file has a syntax error --fix cannot repair), else None.
+    fix_withheld: str | None = None
 
     @field_validator("code")
     @classmethod

@@ -17,7 +17,8 @@ How a run goes:
   of the broken text, not news.
 * A rule whose ``requires`` names an input that is not available is skipped; what did not run is recorded once per
   missing input as run metadata (:attr:`Report.not_run`, code ``RL002``: the summary line, JSON and SARIF say
-  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule and its plugin.
+  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule
+  and its plugin.
 * Then: ``per_file_ignores`` and the per-file selection, suppression comments (with ``RL003``/``RL004``),
   de-duplication, sorting, and the ``rapidlint_post_process`` hooks.
 """
@@ -38,6 +39,7 @@ from rapidlint.config import Config, ConfigResolver, Overrides
 from rapidlint.context import AnalysisFailed, ParsedFile, RuleContext, TaskContext
 from rapidlint.diagnostics import JSON_FORMAT_VERSION, Diagnostic, Edit, Fix, Location, Related, Severity, Tier
 from rapidlint.errors import InputError, RapidlintError, UsageError
+from rapidlint.fixes import withhold_fix
 from rapidlint.plugins import PluginHost
 from rapidlint.rules.base import Rule, Violation
 from rapidlint.source import SourceError, SourceFile
@@ -765,7 +767,7 @@ class _Run:
                 key = (d.code, d.location, d.message)
                 if key not in seen:
                     seen.add(key)
-                    out.append(d)
+                    out.append(withhold_fix(d, pf) if d.fix is not None else d)
         # files that have suppressions but no findings at all
         for path, pf in files.items():
             if path in by_path or not FileSuppressions.has_directives(pf.source.text):
@@ -775,7 +777,7 @@ class _Run:
             sup = FileSuppressions(pf, self.registry)
             ran = frozenset(self.ran.get(path, set())) | frozenset(
                 r.code for r in self.registry.rules if r.tier is Tier.meta)
-            out.extend(d for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
+            out.extend(withhold_fix(d, pf) for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
         return out
 
 

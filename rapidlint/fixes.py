@@ -6,7 +6,9 @@ only when asked.
 
 Syntax errors: rule fixes are computed on a syntax tree, which is partial in a file with syntax problems, so such a
 file only receives the parser's own repairs (the edits its syntax problems carry, e.g. a missing ``;``). Once it
-parses cleanly, the other fixes follow in the next pass. A file whose new text cannot be written in its encoding
+parses cleanly, the other fixes follow in the next pass. The engine takes every other fix off the findings of such a
+file and says why and where (:func:`withhold_fix`, ``Diagnostic.fix_withheld``), so that the ``[*]`` marks and the
+counts are what ``--fix`` really does. A file whose new text cannot be written in its encoding
 (a Latin-1 module receiving a character outside Latin-1) keeps its old text.
 """
 
@@ -61,6 +63,23 @@ def fixable_in(report: "Report", *, unsafe: bool) -> dict[str, list[Fix]]:
             continue
         out.setdefault(d.location.path, []).append(d.fix)
     return out
+
+
+def withhold_fix(d: Diagnostic, pf: "ParsedFile | None") -> Diagnostic:
+    """``d`` without its fix when ``--fix`` will not apply it, with the reason in ``fix_withheld``; else ``d``.
+
+    The same test as :func:`fixable_in`: in a file with a syntax problem only the parser's own repairs are applied
+    (a rule's fix would be made on a partial tree). Saying so on the finding keeps the ``[*]`` marks and the
+    fixable counts of every format equal to what ``--fix`` does.
+    """
+    if d.fix is None or pf is None or not pf.problems or _is_syntax_repair(d, pf):
+        return d
+    first = pf.problems[0]
+    loc = pf.location(first.span)
+    more = len(pf.problems) - 1
+    reason = (f"the file has a syntax error at {loc.line}:{loc.column} ({first.message})"
+              + (f" and {more} more" if more else "") + "; fixes are applied only to files that parse")
+    return d.model_copy(update={"fix": None, "fix_withheld": reason})
 
 
 def _is_syntax_repair(d: Diagnostic, pf: "ParsedFile") -> bool:

@@ -128,6 +128,11 @@ class Formatter:
             lines.append(f"[*] {fixable} fixable with `{flag}`.")
         if unsafe and not self.options.unsafe_fixes:
             lines.append(f"({unsafe} more fix{'es' if unsafe != 1 else ''} available with `--unsafe-fixes`.)")
+        withheld = sum(1 for d in report.diagnostics if getattr(d, "fix_withheld", None))
+        if withheld:
+            lines.append(f"({withheld} fix{'es' if withheld != 1 else ''} withheld: "
+                         f"{'their files have' if withheld != 1 else 'its file has'} a syntax error; "
+                         f"{'listed above' if self.options.fix_mode else '--diff says where'}.)")
         return lines
 
     def _not_run_lines(self, not_run: list) -> list[str]:

@@ -228,6 +228,8 @@ def _result(d: Diagnostic, rule_index: int, artifact_index: dict[str, int], root
         "partialFingerprints": {FINGERPRINT_KEY: _fingerprint(d, artifact["uri"], sources, seen)},
         "properties": {"severity": d.severity.value, "tier": d.tier.value, "name": d.name},
     }
+    if d.fix_withheld:
+        result["properties"]["fixWithheld"] = d.fix_withheld
     if d.routine:
         result["locations"][0]["logicalLocations"] = [{"name": d.routine, "kind": "function"}]
     if d.related:

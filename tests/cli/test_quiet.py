@@ -136,3 +136,36 @@ def test_rl204_hint_names_a_place_the_configuration_accepts(tmp_path):
     (tmp_path / "rapidlint.toml").write_text(f"[{m.group(3)}]\n{m.group(1)}\n")
     code, out, err = run("m.mod", "--output-format", "json", "--select", "RL2", cwd=tmp_path)
     assert code == 1 and "RL202" in {d["code"] for d in json.loads(out)["diagnostics"]}, err
+
+
+SIGNAL_INIT = "  VAR signaldi diBox := 1;\n"
+BROKEN = "MODULE m\n" + SIGNAL_INIT + "  PROC main()\n    WaitTime 1\n    Stop;\n  ENDPROC\nENDMODULE\n"
+FIXABLE = "MODULE m\n" + SIGNAL_INIT + "  PROC main()\n    WaitTime 1;\n    Stop;\n  ENDPROC\nENDMODULE\n"
+
+
+@pytest.mark.parametrize("text, fixed", [(BROKEN, 0), (FIXABLE, 1)])
+def test_fixable_marks_and_counts_are_what_fix_does(tmp_path, text, fixed):
+    (tmp_path / "m.mod").write_text(text)
+    code, out, _ = run("m.mod", "--output-format", "concise", cwd=tmp_path)
+    marked = sum(" [*] " in line for line in out.splitlines() if line.startswith("m.mod:"))
+    assert marked == fixed and (f"[*] {fixed} fixable with `--fix`." in out) is bool(fixed)
+    data = json.loads(run("m.mod", "--output-format", "json", cwd=tmp_path)[1])
+    assert data["summary"]["fixable"] == fixed
+    code, out, err = run("m.mod", "--fix", "--output-format", "concise", cwd=tmp_path)
+    assert (f"Fixed {fixed} problem" in out) is bool(fixed)
+    assert ((tmp_path / "m.mod").read_text() == text) is (not fixed)
+
+
+def test_withheld_fix_says_why_and_where(tmp_path):
+    (tmp_path / "m.mod").write_text(BROKEN)
+    code, out, _ = run("m.mod", "--output-format", "concise", cwd=tmp_path)
+    assert "(1 fix withheld: its file has a syntax error; --diff says where.)" in out
+    data = json.loads(run("m.mod", "--output-format", "json", cwd=tmp_path)[1])
+    (d,) = [d for d in data["diagnostics"] if d["code"] == "RL223"]
+    assert d["fix"] is None and d["fix_withheld"].startswith("the file has a syntax error at 4:14 (expected `;`")
+    for flag in ("--diff", "--fix"):
+        code, out, err = run("m.mod", flag, cwd=tmp_path)
+        assert ("rapidlint: m.mod:2:25: RL223 not fixed: the file has a syntax error at 4:14 (expected `;` at the "
+                "end of the statement); fixes are applied only to files that parse") in err
+    assert "No fixes available (1 withheld, see above)." in run("m.mod", "--diff", cwd=tmp_path)[2]
+    assert (tmp_path / "m.mod").read_text() == BROKEN

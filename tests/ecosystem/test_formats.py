@@ -93,7 +93,12 @@ def test_sarif_rules_results_and_locations(project):
     assert report.not_run and [n["properties"]["input"] for n in notes] == [x.input for x in report.not_run]
     assert all(n["level"] == "note" and n["descriptor"] == {"id": "RL002"} for n in notes)
     assert "RL002" not in ids
-    # the safe fix of RL110 travels as a SARIF fix
+    # the file has syntax errors: the fix of RL110 is withheld (as --fix does), and the result says why
+    (held,) = [r for r in results if r["ruleId"] == "RL110"]
+    assert "fixes" not in held and "syntax error at 4:30" in held["properties"]["fixWithheld"]
+    # once the file parses, the safe fix of RL110 travels as a SARIF fix
+    Path("Fixy.mod").write_text(FIXY.replace("tool0\n", "tool0;\n").replace("==", "="), encoding="utf-8")
+    results = json.loads(SarifFormatter().format(_lint()))["runs"][0]["results"]
     fixed = [r for r in results if r["ruleId"] == "RL110"]
     assert fixed and fixed[0]["fixes"][0]["artifactChanges"][0]["replacements"][0]["insertedContent"] == {
         "text": "ENDPROC"}

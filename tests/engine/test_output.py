@@ -29,7 +29,7 @@ def test_json_contract_validates_against_the_schema(report):
     assert data["version"] == JSON_FORMAT_VERSION
     first = data["diagnostics"][0]
     assert set(first) == {"code", "name", "severity", "tier", "message", "hint", "location", "routine", "fix",
-                          "related"}
+                          "related", "fix_withheld"}
     assert first["location"] == {"path": "prog.mod", "line": 3, "column": 5, "end_line": 3, "end_column": 12}
     assert first["routine"] == "main" and first["fix"]["applicability"] == "safe"
     assert data["summary"]["by_severity"] == {"error": 1, "warning": 1, "info": 0, "hint": 0}
