@@ -89,6 +89,21 @@ def _top_level_options(args: str) -> tuple[str, ...]:
     return tuple(_OPT_ARG.findall(args))
 
 
+_OPERATOR_WORDS = {"and", "or", "xor", "not", "div", "mod", "return", "to", "from", "step", "if", "elseif",
+                   "while", "test", "case", "raise", "then", "else", "do"}
+_LAST_WORD = re.compile(r"(\w+)$")
+
+
+def _after_operand(text: str, start: int) -> bool:
+    before = text[:start].rstrip(" \t")
+    if not before:
+        return False
+    if before[-1] in ')"}':
+        return True
+    word = _LAST_WORD.search(before[-40:])
+    return word is not None and word.group(1).lower() not in _OPERATOR_WORDS
+
+
 def calls_in(text: str, path: Path) -> list[Call]:
     body = _RECORD_BODY.sub("", text)
     out: list[Call] = []
@@ -116,7 +131,11 @@ def calls_in(text: str, path: Path) -> list[Call]:
             continue
         line = body.count("\n", 0, m.start(1)) + 1
         args = _func_args(body, m.end(0) - 1)
-        out.append(Call(name, "function", _top_level_options(args), path, line))
+        # Right after an operand (`)`, a value, a name that is not an operator word) no expression can go on: this
+        # is the statement of a compact IF, `IF IsFile(f) RemoveFile(f);` — a procedure call with a parenthesised
+        # argument, or a function: either is fine.
+        kind = "either" if _after_operand(body, m.start(1)) else "function"
+        out.append(Call(name, kind, _top_level_options(args), path, line))
     return out
 
 

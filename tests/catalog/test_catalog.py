@@ -400,3 +400,22 @@ def test_command_line_table_and_lookup(capsys):
     assert main(["movel", "DIRead"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("MoveL [\\Conc,]") and "WaitDI" in out
+
+
+@pytest.mark.parametrize("name, type_, value", [
+    ("ERRSTR_TASK", "errstr", None), ("ERRSTR_CONTEXT", "errstr", None), ("ERRSTR_UNUSED", "errstr", None),
+    ("ERRSTR_EMPTY", "errstr", None), ("ROB_1", "mecunit", None), ("high", "dionum", 1), ("low", "dionum", 0),
+    ("edge", "dionum", 2)])
+def test_predefined_data_real_code_uses(cat, name, type_, value):
+    """Predefined data that real programs use (ErrRaise/ErrLog arguments, the robot's mechanical unit, the digital
+    values of ISignalDI): known to the catalog, so a program using them gets no assumption or error."""
+    from rapidlint import Config, lint_source
+
+    item = cat.data[name.lower()]
+    assert (item.name, item.type, item.value, item.readonly) == (name, type_, value, True)
+    program = ("MODULE m\n  VAR intnum ir;\n  PROC main()\n    ISignalDI diStart, HIGH, ir;\n    ActUnit ROB_1;\n"
+               "    ErrLog 4800, ERRSTR_TASK, ERRSTR_CONTEXT, ERRSTR_UNUSED, ERRSTR_EMPTY, ERRSTR_UNUSED;\n"
+               "    WaitDI diStart, low;\n    ISignalDO doLamp, edge, ir;\n  ENDPROC\nENDMODULE\n")
+    # no unknown name (RL200-RL204) and no type mismatch (RL25x) for any of them
+    report = lint_source(program, path="m.mod", config=Config(select=["RL20", "RL25"]))
+    assert report.diagnostics == []
