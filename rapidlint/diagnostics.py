@@ -55,46 +55,54 @@ class _Model(BaseModel):
 class Location(_Model):
     """A span in a file; lines and columns are 1-based, ``end_column`` points just past the last character."""
 
-    path: str
-    line: int = Field(ge=1)
-    column: int = Field(ge=1)
-    end_line: int = Field(ge=1)
-    end_column: int = Field(ge=1)
+    path: str = Field(description="The file, as shown to the user.")
+    line: int = Field(ge=1, description="First line (1-based).")
+    column: int = Field(ge=1, description="First column (1-based, in characters).")
+    end_line: int = Field(ge=1, description="Last line.")
+    end_column: int = Field(ge=1, description="Column just past the last character.")
 
 
 class Edit(_Model):
     """Replace the characters ``[start, end)`` of the decoded text with ``content``."""
 
-    start: int = Field(ge=0)
-    end: int = Field(ge=0)
-    content: str
-    location: Location | None = None
+    start: int = Field(ge=0, description="Offset of the first character replaced, in the decoded text.")
+    end: int = Field(ge=0, description="Offset just past the last character replaced.")
+    content: str = Field(description="The replacement text.")
+    location: Location | None = Field(default=None, description="The replaced span as lines and columns.")
 
 
 class Fix(_Model):
-    message: str
-    applicability: Literal["safe", "unsafe"] = "safe"
-    edits: tuple[Edit, ...]
+    """A machine-applicable repair of a finding."""
+
+    message: str = Field(description="What the fix does.")
+    applicability: Literal["safe", "unsafe"] = Field(
+        default="safe", description="safe: applied by --fix; unsafe: may change behaviour, only with --unsafe-fixes.")
+    edits: tuple[Edit, ...] = Field(description="The text edits, applied together.")
 
 
 class Related(_Model):
-    message: str
+    """Another place that explains a finding."""
+
+    message: str = Field(description="What is at that place.")
     location: Location
 
 
 class Diagnostic(_Model):
-    code: str
-    name: str
-    severity: Severity
-    tier: Tier
-    message: str
-    hint: str | None = None
-    location: Location
-    routine: str | None = None
-    fix: Fix | None = None
-    related: tuple[Related, ...] = ()
-    # Why the rule's fix is not offered here (the file has a syntax error --fix cannot repair), else None.
-    fix_withheld: str | None = None
+    """One finding."""
+
+    code: str = Field(description="The rule's code, e.g. RL102.")
+    name: str = Field(description="The rule's name, e.g. missing-semicolon.")
+    severity: Severity = Field(description="error, warning, info or hint.")
+    tier: Tier = Field(description="meta, structural, semantic or execution.")
+    message: str = Field(description="What is wrong.")
+    hint: str | None = Field(default=None, description="How to fix it, when there is something specific to say.")
+    location: Location = Field(description="Where.")
+    routine: str | None = Field(default=None, description="The enclosing routine.")
+    fix: Fix | None = Field(default=None, description="A repair --fix can apply.")
+    related: tuple[Related, ...] = Field(default=(), description="Other places that explain the finding.")
+    # Why the rule's fix is not offered here (the file has a syntax error), else None.
+    fix_withheld: str | None = Field(
+        default=None, description="Why the rule's fix is not offered here (the file has a syntax error).")
 
     @field_validator("code")
     @classmethod

@@ -76,10 +76,12 @@ class ValidationResult(_Out):
 
 
 class PlacedPart(_Out):
-    id: int
+    """One part of the cell after the run."""
+
+    id: int = Field(description="Number of the part, in the order the sources made them.")
     source: str = Field(description="The cell's part source that made it.")
     state: str = Field(description="at_source, held or released.")
-    size_mm: list[float]
+    size_mm: list[float] = Field(description="Size (x, y, z) in millimetres.")
     position_mm: list[float] = Field(description="Centre of the part in world (x, y, z) at the end of the run.")
     orientation: list[float] = Field(description="Quaternion [w, x, y, z] in world.")
 
@@ -91,11 +93,11 @@ class SimulationResult(_Out):
     other_findings: dict[str, int] = Field(
         description="Counts per severity of structural and semantic findings (validate_rapid lists them).")
     termination: str = Field(description="completed, exit, step-budget, time-budget, runtime-error or no-entry.")
-    termination_message: str
+    termination_message: str = Field(description="Why the run ended that way (empty when it completed).")
     final_joints_deg: list[float] = Field(description="Axis values a1..a6 at the end of the run, in degrees.")
     cycle_time_s: float = Field(description="Simulated controller time of the run, in seconds.")
-    motion_segments: int
-    failed_segments: int
+    motion_segments: int = Field(description="Number of motion segments simulated.")
+    failed_segments: int = Field(description="Segments the robot could not follow (out of reach, limits …).")
     parts: list[PlacedPart] = Field(description="Every part the cell's part sources made, where it ended up.")
     notes: list[str] = Field(description="What the simulation could not do exactly or had to assume.")
 
@@ -103,34 +105,36 @@ class SimulationResult(_Out):
 class RuleDoc(_Out):
     """What ``explain_rule`` returns."""
 
-    code: str
-    name: str
-    tier: str
-    severity: str
-    summary: str
-    plugin: str
-    default_enabled: bool
-    fixable: bool
+    code: str = Field(description="The rule's code, e.g. RL204.")
+    name: str = Field(description="The rule's name, e.g. assumed-external-name.")
+    tier: str = Field(description="meta, structural, semantic or execution.")
+    severity: str = Field(description="The severity of its findings unless a finding says otherwise.")
+    summary: str = Field(description="One line: what the rule finds.")
+    plugin: str = Field(description="The plugin that registers it.")
+    default_enabled: bool = Field(description="Whether it runs without being selected.")
+    fixable: bool = Field(description="Whether its findings can carry a fix.")
     requires: list[str] = Field(description="Inputs the rule needs (cell, io, spec).")
     documentation: str = Field(description="Markdown: What, Why, Example, Fix.")
-    examples_pass: list[str]
-    examples_fail: list[str]
+    examples_pass: list[str] = Field(description="Programs the rule accepts.")
+    examples_fail: list[str] = Field(description="Programs the rule reports.")
 
 
 class RuleSummary(_Out):
-    code: str
-    name: str
-    tier: str
-    severity: str
-    summary: str
-    plugin: str
-    default_enabled: bool
+    """One installed rule."""
+
+    code: str = Field(description="The rule's code, e.g. RL204.")
+    name: str = Field(description="The rule's name.")
+    tier: str = Field(description="meta, structural, semantic or execution.")
+    severity: str = Field(description="The severity of its findings.")
+    summary: str = Field(description="One line: what the rule finds.")
+    plugin: str = Field(description="The plugin that registers it.")
+    default_enabled: bool = Field(description="Whether it runs without being selected.")
 
 
 class RuleList(_Out):
     """What ``list_rules`` returns."""
 
-    rules: list[RuleSummary]
+    rules: list[RuleSummary] = Field(description="The rules, by code.")
 
 
 class CorrectionPrompt(_Out):
