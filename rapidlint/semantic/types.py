@@ -637,8 +637,8 @@ class _Checker:
             self.where.decl = None
             self.declaration(d)
         self.where.decl = None
-        if r.syntax_errors:
-            return  # a damaged body: statements may be missing, so body checks would mislead
+        # A routine damaged by a syntax error is checked too: what recovery skipped is not in the tree, names it
+        # declared are UNKNOWN (compatible with everything), and the engine drops findings in the skipped text.
         self._routine_declaration_order(r)
         self.statements(r.body, 0)
         for h in r.handlers:
@@ -1232,6 +1232,10 @@ class _Checker:
         if kind is None:
             return
         mode = p.mode.upper()
+        if p.mode == "ref" and kind != "expr":
+            # REF (Dim, Present, Type, IRMQMessage) passes the data object itself so the built-in can look at it;
+            # none writes through it, so a constant, a FOR variable or read-only system data is fine
+            return
         text = _text(self.where.file, arg.value)
         bad = None
         if kind == "expr":
@@ -1256,7 +1260,9 @@ class _Checker:
             need = "a VAR or PERS data object"
         self.issue("arg-reference", arg.value.span,
                    f"parameter {p.name} of {sig.name} is {mode}: {bad}",
-                   hint=f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it")
+                   hint=(f"{sig.name} looks at the data object itself through {p.name}, so it needs {need}; pass "
+                         "its name" if p.mode == "ref" else
+                         f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it"))
 
     def reference_kind(self, e: ast.Node) -> str | None:
         """``var``/``pers``/``inout``/``const``/``for``/``readonly`` for data references, ``expr`` for values,
