@@ -109,7 +109,10 @@ def reference(tools: list[dict], example_result: Any) -> str:
         out += [f"## `{tool['name']}`", "", tool["description"], "", "Arguments:", ""]
         out += _fields(tool["inputSchema"], tool["inputSchema"], inputs=True)
         out += ["", "Result:", ""]
-        out += _fields(root, root, inputs=False)
+        if tool["outputSchema"]:
+            out += _fields(root, root, inputs=False)
+        else:
+            out.append("No output schema: the result is content blocks (text, images), as the description says.")
         out.append("")
     out += ["## Result models", "", "The objects the results contain.", ""]
     for name, (schema, root) in _models(tools).items():

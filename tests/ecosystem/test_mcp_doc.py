@@ -32,7 +32,7 @@ def test_page_lists_every_tool_argument_and_result_field(listed):
         section = page.split(f"## `{tool['name']}`", 1)[1].split("\n## ", 1)[0]
         for name in tool["inputSchema"].get("properties", {}):
             assert f"| `{name}` |" in section.split("Result:")[0], (tool["name"], name)
-        for name in tool["outputSchema"].get("properties", {}):
+        for name in (tool["outputSchema"] or {}).get("properties", {}):
             assert f"| `{name}` |" in section.split("Result:")[1], (tool["name"], name)
         assert "|  |" not in section, f"{tool['name']}: a field without a description"
 
