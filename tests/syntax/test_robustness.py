@@ -40,8 +40,8 @@ def test_directory_without_rapid_files(tmp_path) -> None:
     (tmp_path / "notes.txt").write_text("nothing here")
     proc = run_cli("check", str(tmp_path))
     assert "Traceback" not in proc.stderr
-    assert proc.returncode == 0
-    assert "no rapid files" in (proc.stdout + proc.stderr).lower()
+    assert proc.returncode == 2  # a usage problem: nothing was checked
+    assert "no rapid file found" in proc.stderr.lower()
 
 
 def test_thousand_nested_ifs() -> None:
