@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 from rapidlint.semantic import absvalues as av
 from rapidlint.semantic.absvalues import Range, Token
 from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes, \
-    iter_statements, routine_bodies, written_arguments
+    iter_statements, nested_bodies, routine_bodies, written_arguments
 from rapidlint.semantic.types import task_types
 from rapidlint.semantic.values import UNKNOWN, _index, is_number
 from rapidlint.syntax import ast
@@ -59,9 +59,18 @@ _DEFAULTS = {"num": 0.0, "dnum": 0.0, "bool": False, "string": ""}
 
 
 @dataclass(frozen=True, slots=True)
+class At:
+    """A reason tied to a node, rendered only when a finding needs it (finding the line of every assignment up
+    front would cost more than the analysis itself)."""
+
+    template: str  # with ``{line}`` for the node's line
+    node: ast.Node
+
+
+@dataclass(frozen=True, slots=True)
 class Fact:
     value: Any
-    why: str  # "assigned at line 3", "its initial value (line 2)" …
+    why: "str | At"  # "assigned at line 3", "its initial value (line 2)" …
 
 
 State = dict  # key → Fact; a missing key is UNKNOWN
@@ -130,12 +139,19 @@ class DataFlow:
     def __init__(self, types: "TaskTypes"):
         self.types = types
         self._done: dict[int, RoutineFlow] = {}
+        self._calls: dict[int, dict[int, list[ast.Call]]] = {}  # file → routine → function calls in it
 
     def of(self, r: ast.Routine, file: "ParsedFile") -> RoutineFlow:
         hit = self._done.get(id(r))
         if hit is None:
-            self.types.ensure(file)
-            hit = self._done[id(r)] = RoutineFlow() if r.syntax_errors else _Walker(r, file, self.types).run()
+            calls = self._calls.get(id(file))
+            if calls is None:
+                calls = self._calls[id(file)] = {}
+                for site in self.types.calls_in(file):
+                    if isinstance(site.node, ast.Call) and site.routine is not None:
+                        calls.setdefault(id(site.routine), []).append(site.node)
+            hit = self._done[id(r)] = RoutineFlow() if r.syntax_errors else \
+                _Walker(r, file, self.types, calls.get(id(r))).run()
         return hit
 
 
@@ -169,13 +185,14 @@ def _base_ref(e: ast.Node) -> ast.NameRef | None:
 
 
 class _Walker:
-    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes"):
+    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None):
         self.r = r
         self.file = file
         self.types = types
         self.out = RoutineFlow()
         self.text = types.lower_text(file)
         self._keys: dict[int, Any] = {}
+        self._writes_cache: dict[int, list[ast.Argument]] = {}
         self._written: dict[int, frozenset] = {}
         self._generic: State | None = None
         self.targets = {s.label.key for body in routine_bodies(r) for s in iter_statements(body)
@@ -201,13 +218,15 @@ class _Walker:
             if self.optional else None
         # Function calls that may write routine data, by position (found once from the task's call sites).
         self._call_writes: list[tuple[int, int, ast.Node]] = sorted(
-            (site.node.span.start, site.node.span.end, site.node) for site in types.calls_in(file)
-            if site.routine is r and isinstance(site.node, ast.Call) and _writes(types, site.node))
+            (c.span.start, c.span.end, c) for c in (calls or ()) if _writes(types, c, self._writes_cache))
         self._call_starts = [c[0] for c in self._call_writes]
         self.volatile: set = set()
         for h in r.handlers:
             if h.kind == "ERROR" and any(isinstance(s, (ast.Retry, ast.TryNext)) for s in iter_statements(h.body)):
                 self.volatile |= self.written(h.body)
+        if self.volatile:  # what was worked out before the volatile data was known
+            self._keys.clear()
+            self._written.clear()
 
     # -- what is tracked -------------------------------------------------------------------------------------
 
@@ -230,25 +249,38 @@ class _Walker:
         self._keys[id(ref)] = k
         return k
 
-    def written(self, stmts: list) -> frozenset:
-        """Keys that the statements may write (cached per statement list)."""
+    def written(self, stmts: list, depth: int = 0) -> frozenset:
+        """Keys that the statements may write (cached per statement list, nested lists included, so each
+        statement is looked at once however deep the loops nest)."""
         hit = self._written.get(id(stmts))
         if hit is not None:
             return hit
         out: set = set()
         if stmts:
-            for s in iter_statements(stmts):
-                if isinstance(s, (ast.Assignment, ast.Connect)):
-                    self._add_target(s.target, out)
-                elif isinstance(s, (ast.ProcCall, ast.LateCall)):
-                    for a in _writes(self.types, s):
-                        self._add_target(a.value, out)
-            start, end = stmts[0].span.start, stmts[-1].span.end
-            for call in self._calls_between(start, end):
-                for a in _writes(self.types, call):
+            for s in stmts:
+                if isinstance(s, (ast.Assignment, ast.Connect, ast.ProcCall, ast.LateCall)):
+                    out |= self._own_writes(s)
+                else:
+                    for inner in nested_bodies(s):
+                        if depth < MAX_DEPTH:
+                            out |= self.written(inner, depth + 1)
+                        else:  # too deep to recurse: the flat walk
+                            for x in iter_statements(inner):
+                                out |= self._own_writes(x)
+            for call in self._calls_between(stmts[0].span.start, stmts[-1].span.end):
+                for a in _writes(self.types, call, self._writes_cache):
                     self._add_target(a.value, out)
         hit = self._written[id(stmts)] = frozenset(out)
         return hit
+
+    def _own_writes(self, s: ast.Node) -> set:
+        out: set = set()
+        if isinstance(s, (ast.Assignment, ast.Connect)):
+            self._add_target(s.target, out)
+        elif isinstance(s, (ast.ProcCall, ast.LateCall)):
+            for a in _writes(self.types, s, self._writes_cache):
+                self._add_target(a.value, out)
+        return out
 
     def _add_target(self, e: ast.Node, out: set) -> None:
         ref = _base_ref(e)
@@ -277,21 +309,20 @@ class _Walker:
                 if isinstance(p, ast.Param) and p.mode is None and p.name.key in self.params:
                     k = id(self.params[p.name.key])
                     if k not in self.volatile:
-                        st[k] = Fact(Token(("param", p.name.text)), "the value passed by value on the call")
+                        st[k] = Fact(Token(("param", p.name.text)), "the value passed on the call")
         for sym_list in self.types.symbols.routine_symbols(self.r).values():
             for sym in sym_list:
                 d = sym.node
                 if sym.kind != "data" or not isinstance(d, ast.DataDecl) or d.storage != "VAR" or id(sym) in \
                         self.volatile:
                     continue
-                line = self.line(d)
                 if d.init is not None:
                     v = self.types.value_in(d.init, self.file, self.r)
                     if v is not UNKNOWN:
-                        st[id(sym)] = Fact(v, f"its initial value (line {line})")
+                        st[id(sym)] = Fact(v, At("its initial value (line {line})", d))
                 elif not d.dims and d.type.key in _DEFAULTS:
                     v = _DEFAULTS[d.type.key]
-                    st[id(sym)] = Fact(v, f"the default of a VAR declared without a value (line {line})")
+                    st[id(sym)] = Fact(v, At("the default of a VAR declared without a value (line {line})", d))
         return st
 
     def generic(self) -> State:
@@ -305,6 +336,9 @@ class _Walker:
 
     def line(self, node: ast.Node) -> int:
         return self.file.location(node.span).line
+
+    def render(self, why: "str | At") -> str:
+        return why.template.format(line=self.line(why.node)) if isinstance(why, At) else why
 
     @staticmethod
     def merge(flow: list[State]) -> list[State]:
@@ -416,18 +450,25 @@ class _Walker:
     def split(self, cond: ast.Node, flow: list[State]) -> tuple[list[State], list[State]]:
         yes, no = [], []
         for st in flow:
-            yes += self.refine(cond, True, st, 0)
-            no += self.refine(cond, False, st, 0)
+            v = self.ev(cond, st)
+            if v is True:
+                yes.append(st)
+            elif v is False:
+                no.append(st)
+            else:
+                yes += self.refine(cond, True, st, 0, v)
+                no += self.refine(cond, False, st, 0, v)
         return self.merge(yes), self.merge(no)
 
-    def refine(self, e: ast.Node, t: bool, st: State, depth: int) -> list[State]:  # noqa: C901
-        v = self.ev(e, st)
+    def refine(self, e: ast.Node, t: bool, st: State, depth: int, v: Any = None) -> list[State]:  # noqa: C901
+        if v is None:
+            v = self.ev(e, st)
         if isinstance(v, bool):
             return [st] if v is t else []
         if depth > MAX_EXPR_DEPTH:
             return [st]
         e = _strip(e)
-        why = f"the condition at line {self.line(e)} {'holds' if t else 'fails'} on this path"
+        why = At("the condition at line {line} " + ("holds" if t else "fails") + " on this path", e)
         if isinstance(e, ast.Unary) and e.op.upper() == "NOT":
             return self.refine(e.operand, not t, st, depth + 1)
         if isinstance(e, ast.Binary):
@@ -454,17 +495,19 @@ class _Walker:
 
     def substitute(self, st: State, tok: Token, value: Any, why: str) -> State:
         out = {k: (Fact(value, why) if f.value == tok else f) for k, f in st.items()}
-        if tok.key[0] == "present" and isinstance(value, bool):
-            line = why.split("line ", 1)[-1].split(" ", 1)[0]  # the line of the test, from refine's sentence
+        if tok.key[0] == "present" and isinstance(value, bool) and isinstance(why, At):
             self.set_presence(out, tok.key[1].lower(), value,
-                              f"Present({tok.key[1]}) is {'TRUE' if value else 'FALSE'} on this path (line {line})")
+                              At(f"Present({tok.key[1]}) is {'TRUE' if value else 'FALSE'} on this path "
+                                 "(line {line})", why.node))
         return out
 
     def set_presence(self, st: State, p: str, present: bool, why: str) -> None:
         st[("p", p)] = Fact(present, why)
         if present:
             for other in self.siblings.get(p, ()):
-                st[("p", other)] = Fact(False, f"its alternative `{self.params[p].name}` is present: {why}")
+                st[("p", other)] = Fact(False, At(f"its alternative `{self.params[p].name}` is present: "
+                                                  + (why.template if isinstance(why, At) else why), why.node)
+                                        if isinstance(why, At) else why)
 
     def narrow(self, e: ast.Binary, op: str, t: bool, st: State, why: str) -> State:
         if not t:
@@ -520,7 +563,7 @@ class _Walker:
                     facts = [st.get(("p", p)) for st in flow]
                     if facts and all(f is not None for f in facts):
                         word = "present" if facts[0].value else "absent"
-                        out.append(f"`{self.params[p].name}` is {word} here: {_why(facts)}")
+                        out.append(f"`{self.params[p].name}` is {word} here: {self.render(_why(facts))}")
             if not isinstance(n, ast.NameRef) or n.name.key in seen:
                 continue
             k = self.key(n)
@@ -533,7 +576,7 @@ class _Walker:
                     continue  # a parameter still holding what was passed: nothing to explain
                 if facts and all(f is not None for f in facts) and all(
                         av.same(f.value, facts[0].value) for f in facts):
-                    why = _why(facts)
+                    why = self.render(_why(facts))
                     if why.startswith(("assigned at", "its initial value", "the default of")):
                         why += ", not changed since"
                     out.append(f"`{n.name.text}` is {_describe(facts[0].value)} here: {why}")
@@ -596,7 +639,7 @@ class _Walker:
                 self.out.present.add(id(ref))
             return
         always = len(absent) == len(facts)
-        self.out.absent.append(AbsentUse(ref, sym, always, [absent[0].why]))
+        self.out.absent.append(AbsentUse(ref, sym, always, [self.render(absent[0].why)]))
 
     def check_index(self, n: ast.Index, flow: list[State]) -> None:
         shape = self.types.of(n.base).shape
@@ -627,7 +670,7 @@ class _Walker:
             return flow
         keys: set = set()
         for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call):
+            for a in _writes(self.types, call, self._writes_cache):
                 self._add_target(a.value, keys)
         return self.forget(flow, keys) if keys else flow
 
@@ -678,7 +721,7 @@ class _Walker:
                 self.inspect(s.target, flow)
             self.inspect_args(s, flow)
             keys: set = set()
-            for a in _writes(self.types, s):
+            for a in _writes(self.types, s, self._writes_cache):
                 self._add_target(a.value, keys)
             flow = self.forget(flow, keys)
             for a in s.args:
@@ -692,18 +735,18 @@ class _Walker:
         if t is ast.If:
             return self.if_stmt(s, flow, depth)
         if t is ast.CompactIf:
-            self.condition(s.condition, s, flow)
             self.inspect(s.condition, flow)
             yes, no = self.split(s.condition, flow)
+            self.condition(s.condition, s, flow, yes, no)
             yes, no = self.invalidate_calls(s.condition, yes), self.invalidate_calls(s.condition, no)
             reason = self.branch_dead(s.condition, yes, flow)
             return self.merge(self.seq([s.statement], yes, depth + 1, reason) + no)
         if t is ast.While:
             head = self.forget(flow, self.written(s.body) | self._expr_writes(s.condition))
-            if not is_true_literal(s.condition):
-                self.condition(s.condition, s, head)
             self.inspect(s.condition, head)
             yes, no = self.split(s.condition, head)
+            if not is_true_literal(s.condition):
+                self.condition(s.condition, s, head, yes, no)
             self.seq(s.body, yes, depth + 1, self.branch_dead(s.condition, yes, head))
             return self.invalidate_calls(s.condition, no)
         if t is ast.For:
@@ -726,7 +769,7 @@ class _Walker:
     def _expr_writes(self, e: ast.Node) -> set:
         keys: set = set()
         for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call):
+            for a in _writes(self.types, call, self._writes_cache):
                 self._add_target(a.value, keys)
         return keys
 
@@ -743,7 +786,7 @@ class _Walker:
         k = self.key(ref)
         if k is None:
             return flow
-        why = f"assigned at line {self.line(s)}"
+        why = At("assigned at line {line}", s)
         out = []
         for st in flow:
             new = dict(st)
@@ -793,13 +836,13 @@ class _Walker:
                 cur = cur[i]
         return root
 
-    def condition(self, cond: ast.Node, stmt: ast.Node, flow: list[State]) -> None:
-        if not flow:
+    def condition(self, cond: ast.Node, stmt: ast.Node, flow: list[State], yes: list[State],
+                  no: list[State]) -> None:
+        """Record a condition that holds on no path (``yes`` empty) or on every path (``no`` empty): either its
+        value is known in every state, or refining on it contradicts what the states know."""
+        if not flow or (yes and no) or not (yes or no):
             return
-        vals = [self.ev(cond, st) for st in flow]
-        first = vals[0]
-        if not isinstance(first, bool) or any(v is not first for v in vals):
-            return
+        first = bool(yes)
         if isinstance(_strip(cond), ast.BoolLit):
             return  # IF FALSE / IF TRUE is written on purpose; RL285 reports the dead code it makes
         reasons, only_constants = self.reasons(cond, flow)
@@ -820,9 +863,9 @@ class _Walker:
         rest = flow
         last = None
         for b in s.branches:
-            self.condition(b.condition, s, rest)
             self.inspect(b.condition, rest)
             yes, no = self.split(b.condition, rest)
+            self.condition(b.condition, s, rest, yes, no)
             yes, no = self.invalidate_calls(b.condition, yes), self.invalidate_calls(b.condition, no)
             dead = self.branch_dead(b.condition, yes, rest)
             if last is not None and flow:  # an earlier condition always holds: this ELSEIF is never tested
@@ -847,9 +890,9 @@ class _Walker:
         head = self.forget(flow, self.written(s.body))
         if sym is not None and head:
             counter = self.progression(s, head)
-            why = f"the FOR loop at line {self.line(s)} counts " + (
+            why = At("the FOR loop at line {line} counts " + (
                 f"from {counter.lo:g} to {counter.hi:g}" if isinstance(counter, Range) else
-                f"only {av.describe(counter)}")
+                f"only {av.describe(counter)}"), s)
             head = [({**st, id(sym): Fact(counter, why)} if counter is not UNKNOWN else st) for st in head]
         self.seq(s.body, head, depth + 1)
         if sym is not None:
@@ -919,7 +962,7 @@ class _Walker:
             c = self.ev(case.values[0], st)
             if av.known(c):
                 return self.narrow(ast.Binary("=", subject, case.values[0], subject.span), "=", True, st,
-                                   f"CASE at line {self.line(case)} is taken on this path")
+                                   At("the CASE at line {line} is taken on this path", case))
         return st
 
     def refine_not_case(self, subject: ast.Node, case: ast.Case, st: State) -> State:
@@ -928,14 +971,19 @@ class _Walker:
                 c = self.ev(v, st)
                 if isinstance(c, bool):
                     st = self.narrow(ast.Binary("=", subject, v, subject.span), "=", False, st,
-                                     f"CASE at line {self.line(case)} is not taken on this path")
+                                     At("the CASE at line {line} is not taken on this path", case))
         return st
 
 
-def _writes(types: "TaskTypes", call: ast.Node) -> list[ast.Argument]:
+def _writes(types: "TaskTypes", call: ast.Node, cache: dict | None = None) -> list[ast.Argument]:
     """The arguments a call may write. A built-in whose catalog entry is not fully verified (confidence below
     ``high``) may write any of them: such entries have been seen to list an output parameter as IN
     (GetTaskName's ``\\TaskNo``), and a value wrongly kept would make a condition look constant."""
+    if cache is not None:
+        hit = cache.get(id(call))
+        if hit is None:
+            hit = cache[id(call)] = _writes(types, call)
+        return hit
     site = types.call(call) if not isinstance(call, ast.LateCall) else None
     if site is not None and site.signature is not None and site.signature.builtin and \
             site.signature.confidence != "high":
@@ -953,6 +1001,6 @@ def _describe(v: Any) -> str:
     return av.describe(v)
 
 
-def _why(facts: list[Fact]) -> str:
+def _why(facts: list[Fact]) -> "str | At":
     whys = {f.why for f in facts}
     return facts[0].why if len(whys) == 1 else "so on every path that reaches it"
