@@ -34,46 +34,21 @@ out-of-bounds, absent optional parameters); :func:`task_dataflow` computes each 
 
 from __future__ import annotations
 
-import bisect
-import re
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from rapidlint.semantic import absvalues as av
-from rapidlint.semantic.absvalues import Range, Token
-from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes, \
-    iter_statements, nested_bodies, routine_bodies, written_arguments
+from rapidlint.semantic.absvalues import Range
+from rapidlint.semantic.dataflow_eval import At, Evaluator, Fact, State, base_ref, call_writes, strip_parens
+from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes
 from rapidlint.semantic.types import task_types
-from rapidlint.semantic.values import UNKNOWN, _index, is_number
+from rapidlint.semantic.values import UNKNOWN, is_number
 from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.context import ParsedFile, TaskContext
     from rapidlint.semantic.symbols import Symbol
     from rapidlint.semantic.types import TaskTypes
-
-MAX_STATES = 6  # states kept apart per program point before they are joined
-MAX_EXPR_DEPTH = 60
-
-_DEFAULTS = {"num": 0.0, "dnum": 0.0, "bool": False, "string": ""}
-
-
-@dataclass(frozen=True, slots=True)
-class At:
-    """A reason tied to a node, rendered only when a finding needs it (finding the line of every assignment up
-    front would cost more than the analysis itself)."""
-
-    template: str  # with ``{line}`` for the node's line
-    node: ast.Node
-
-
-@dataclass(frozen=True, slots=True)
-class Fact:
-    value: Any
-    why: "str | At"  # "assigned at line 3", "its initial value (line 2)" …
-
-
-State = dict  # key → Fact; a missing key is UNKNOWN
 
 
 # --------------------------------------------------------------------------------------------------- results
@@ -159,443 +134,12 @@ def task_dataflow(tctx: "TaskContext") -> DataFlow:
     return DataFlow(tctx.analysis(task_types))
 
 
-# ---------------------------------------------------------------------------------------------------- walker
+class _Walker(Evaluator):
+    """The walk over one routine's statements; its findings go to :attr:`out`."""
 
-
-def _strip(e: ast.Node) -> ast.Node:
-    while isinstance(e, ast.Paren):
-        e = e.inner
-    return e
-
-
-def _sig(v: Any) -> Any:
-    if isinstance(v, list):
-        return tuple(_sig(x) for x in v)
-    if isinstance(v, bool):
-        return ("b", v)
-    if is_number(v):
-        return float(v)
-    return v
-
-
-def _base_ref(e: ast.Node) -> ast.NameRef | None:
-    while isinstance(e, (ast.Index, ast.Component, ast.Paren)):
-        e = e.inner if isinstance(e, ast.Paren) else e.base
-    return e if isinstance(e, ast.NameRef) else None
-
-
-class _Walker:
     def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None):
-        self.r = r
-        self.file = file
-        self.types = types
+        super().__init__(r, file, types, calls)
         self.out = RoutineFlow()
-        self.text = types.lower_text(file)
-        self._keys: dict[int, Any] = {}
-        self._writes_cache: dict[int, list[ast.Argument]] = {}
-        self._written: dict[int, frozenset] = {}
-        self._generic: State | None = None
-        self.targets = {s.label.key for body in routine_bodies(r) for s in iter_statements(body)
-                        if isinstance(s, ast.Goto)}
-        error = r.handler("ERROR")
-        self.resumes = error is not None and any(isinstance(s, ast.TryNext) for s in iter_statements(error.body))
-        # params: key → symbol; optional ones; alternatives of each optional parameter
-        self.params: dict[str, "Symbol"] = {}
-        self.optional: dict[str, "Symbol"] = {}
-        self.siblings: dict[str, list[str]] = {}
-        for k, syms in types.symbols.routine_symbols(r).items():
-            for sym in syms:
-                if sym.kind == "param" and sym.routine is r:
-                    self.params[k] = sym
-        for group in r.params:
-            names = [p.name.key for p in group.alternatives if isinstance(p, ast.Param)]
-            for p in group.alternatives:
-                if isinstance(p, ast.Param) and group.optional and p.name.key in self.params:
-                    if not p.is_switch:
-                        self.optional[p.name.key] = self.params[p.name.key]
-                    self.siblings[p.name.key] = [n for n in names if n != p.name.key]
-        self._opt_names = re.compile(r"\b(?:" + "|".join(re.escape(k) for k in self.optional) + r")\b") \
-            if self.optional else None
-        # Function calls that may write routine data, by position (found once from the task's call sites).
-        self._call_writes: list[tuple[int, int, ast.Node]] = sorted(
-            (c.span.start, c.span.end, c) for c in (calls or ()) if _writes(types, c, self._writes_cache))
-        self._call_starts = [c[0] for c in self._call_writes]
-        self.volatile: set = set()
-        for h in r.handlers:
-            if h.kind == "ERROR" and any(isinstance(s, (ast.Retry, ast.TryNext)) for s in iter_statements(h.body)):
-                self.volatile |= self.written(h.body)
-        if self.volatile:  # what was worked out before the volatile data was known
-            self._keys.clear()
-            self._written.clear()
-
-    # -- what is tracked -------------------------------------------------------------------------------------
-
-    def key(self, ref: ast.NameRef) -> Any:
-        """The state key of a tracked name reference, or None."""
-        hit = self._keys.get(id(ref), 0)
-        if hit != 0:
-            return hit
-        sym = self.types.symbol_of(ref)
-        k = None
-        if sym is not None and sym.routine is self.r:
-            if sym.kind == "data" and sym.storage == "VAR" and isinstance(sym.node, ast.DataDecl):
-                k = id(sym)
-            elif sym.kind == "param" and sym.storage is None:
-                k = id(sym)
-            elif sym.kind == "for":
-                k = id(sym)
-        if k is not None and k in self.volatile:
-            k = None
-        self._keys[id(ref)] = k
-        return k
-
-    def written(self, stmts: list, depth: int = 0) -> frozenset:
-        """Keys that the statements may write (cached per statement list, nested lists included, so each
-        statement is looked at once however deep the loops nest)."""
-        hit = self._written.get(id(stmts))
-        if hit is not None:
-            return hit
-        out: set = set()
-        if stmts:
-            for s in stmts:
-                if isinstance(s, (ast.Assignment, ast.Connect, ast.ProcCall, ast.LateCall)):
-                    out |= self._own_writes(s)
-                else:
-                    for inner in nested_bodies(s):
-                        if depth < MAX_DEPTH:
-                            out |= self.written(inner, depth + 1)
-                        else:  # too deep to recurse: the flat walk
-                            for x in iter_statements(inner):
-                                out |= self._own_writes(x)
-            for call in self._calls_between(stmts[0].span.start, stmts[-1].span.end):
-                for a in _writes(self.types, call, self._writes_cache):
-                    self._add_target(a.value, out)
-        hit = self._written[id(stmts)] = frozenset(out)
-        return hit
-
-    def _own_writes(self, s: ast.Node) -> set:
-        out: set = set()
-        if isinstance(s, (ast.Assignment, ast.Connect)):
-            self._add_target(s.target, out)
-        elif isinstance(s, (ast.ProcCall, ast.LateCall)):
-            for a in _writes(self.types, s, self._writes_cache):
-                self._add_target(a.value, out)
-        return out
-
-    def _add_target(self, e: ast.Node, out: set) -> None:
-        ref = _base_ref(e)
-        if ref is not None:
-            k = self.key(ref)
-            if k is not None:
-                out.add(k)
-            sym = self.types.symbol_of(ref)
-            if sym is not None and sym.kind == "param" and sym.key in self.optional:
-                out.add(("p", sym.key))  # assigning an optional parameter: its presence is no longer known
-
-    def _calls_between(self, start: int, end: int) -> list[ast.Node]:
-        i = bisect.bisect_left(self._call_starts, start)
-        out = []
-        while i < len(self._call_writes) and self._call_writes[i][0] < end:
-            out.append(self._call_writes[i][2])
-            i += 1
-        return out
-
-    # -- states ------------------------------------------------------------------------------------------------
-
-    def entry(self) -> State:
-        st: State = {}
-        for group in self.r.params:
-            for p in group.alternatives:
-                if isinstance(p, ast.Param) and p.mode is None and p.name.key in self.params:
-                    k = id(self.params[p.name.key])
-                    if k not in self.volatile:
-                        st[k] = Fact(Token(("param", p.name.text)), "the value passed on the call")
-        for sym_list in self.types.symbols.routine_symbols(self.r).values():
-            for sym in sym_list:
-                d = sym.node
-                if sym.kind != "data" or not isinstance(d, ast.DataDecl) or d.storage != "VAR" or id(sym) in \
-                        self.volatile:
-                    continue
-                if d.init is not None:
-                    v = self.types.value_in(d.init, self.file, self.r)
-                    if v is not UNKNOWN:
-                        st[id(sym)] = Fact(v, At("its initial value (line {line})", d))
-                elif not d.dims and d.type.key in _DEFAULTS:
-                    v = _DEFAULTS[d.type.key]
-                    st[id(sym)] = Fact(v, At("the default of a VAR declared without a value (line {line})", d))
-        return st
-
-    def generic(self) -> State:
-        """What holds anywhere in the routine: the entry values of data written nowhere; no presence known."""
-        if self._generic is None:
-            everything: set = set()
-            for body in routine_bodies(self.r):
-                everything |= self.written(body)
-            self._generic = {k: f for k, f in self.entry().items() if k not in everything}
-        return dict(self._generic)
-
-    def line(self, node: ast.Node) -> int:
-        return self.file.location(node.span).line
-
-    def render(self, why: "str | At") -> str:
-        return why.template.format(line=self.line(why.node)) if isinstance(why, At) else why
-
-    @staticmethod
-    def merge(flow: list[State]) -> list[State]:
-        if len(flow) <= 1:
-            return flow
-        seen: dict[tuple, int] = {}
-        out: list[State] = []
-        for st in flow:
-            sig = tuple(sorted(((repr(k), _sig(f.value)) for k, f in st.items()), key=lambda x: x[0]))
-            i = seen.get(sig)
-            if i is None:
-                seen[sig] = len(out)
-                out.append(st)
-            else:
-                prev = out[i]
-                if any(prev[k].why != st[k].why for k in st):
-                    out[i] = {k: f if f.why == st[k].why else Fact(f.value, "so on every path that reaches it")
-                              for k, f in prev.items()}
-        if len(out) <= MAX_STATES:
-            return out
-        first, rest = out[0], out[1:]
-        joined: State = {}
-        for k, f in first.items():
-            v, why = f.value, f.why
-            for st in rest:
-                g = st.get(k)
-                if g is None:
-                    v = UNKNOWN
-                    break
-                v = av.join(v, g.value)
-                if g.why != why:
-                    why = "so on every path that reaches it"
-                if v is UNKNOWN:
-                    break
-            if v is not UNKNOWN:
-                joined[k] = Fact(v, why)
-        return [joined]
-
-    # -- expressions ------------------------------------------------------------------------------------------
-
-    def ev(self, e: ast.Node, st: State, depth: int = 0) -> Any:  # noqa: C901 - one case per node class
-        if depth > MAX_EXPR_DEPTH:
-            return UNKNOWN
-        t = type(e)
-        if t is ast.NumLit:
-            return float(e.value)
-        if t is ast.BoolLit:
-            return bool(e.value)
-        if t is ast.StrLit:
-            return e.value
-        if t is ast.NameRef:
-            k = self.key(e)
-            if k is not None:
-                f = st.get(k)
-                return f.value if f is not None else UNKNOWN
-            sym = self.types.symbol_of(e)
-            if sym is not None and sym.storage == "CONST" and sym.kind in ("data", "builtin-data"):
-                return self.types.symbol_value(sym)
-            return UNKNOWN
-        if t is ast.Paren:
-            return self.ev(e.inner, st, depth + 1)
-        if t is ast.Unary:
-            return av.unary(e.op.upper(), self.ev(e.operand, st, depth + 1))
-        if t is ast.Binary:
-            return av.binary(e.op, self.ev(e.left, st, depth + 1), self.ev(e.right, st, depth + 1))
-        if t is ast.Call:
-            return self.call_value(e, st)
-        if t is ast.Index:
-            base = self.ev(e.base, st, depth + 1)
-            if not isinstance(base, list):
-                return UNKNOWN
-            idx = [self.ev(i, st, depth + 1) for i in e.indices]
-            if any(not av.known(i) for i in idx):
-                return UNKNOWN
-            return _index(base, idx)
-        if t is ast.Component:
-            base = self.ev(e.base, st, depth + 1)
-            if not isinstance(base, list):
-                return UNKNOWN
-            return self.types._component_value(e, base)
-        if t is ast.Aggregate:
-            items = [self.ev(i, st, depth + 1) for i in e.items]
-            return items if items and all(av.known(i) for i in items) else UNKNOWN
-        return UNKNOWN
-
-    def call_value(self, e: ast.Call, st: State) -> Any:
-        key = e.name.key
-        if key == "present" and len(e.args) == 1:
-            p = self.present_param(e)
-            if p is not None:
-                f = st.get(("p", p))
-                return f.value if f is not None else Token(("present", self.params[p].name))
-        if key == "dim" and len(e.args) == 2 and e.args[0].value is not None and e.args[1].value is not None:
-            shape = self.types.of(e.args[0].value).shape
-            k = self.ev(e.args[1].value, st)
-            if is_number(k) and k == int(k) and 1 <= k <= len(shape) and shape[int(k) - 1] is not None:
-                return float(shape[int(k) - 1])
-        return UNKNOWN
-
-    def present_param(self, e: ast.Call) -> str | None:
-        v = e.args[0].value
-        if isinstance(v, ast.NameRef) and v.name.key in self.params and \
-                self.types.symbol_of(v) is self.params[v.name.key] and self.params[v.name.key].optional:
-            return v.name.key
-        return None
-
-    # -- refinement ------------------------------------------------------------------------------------------
-
-    def split(self, cond: ast.Node, flow: list[State]) -> tuple[list[State], list[State]]:
-        yes, no = [], []
-        for st in flow:
-            v = self.ev(cond, st)
-            if v is True:
-                yes.append(st)
-            elif v is False:
-                no.append(st)
-            else:
-                yes += self.refine(cond, True, st, 0, v)
-                no += self.refine(cond, False, st, 0, v)
-        return self.merge(yes), self.merge(no)
-
-    def refine(self, e: ast.Node, t: bool, st: State, depth: int, v: Any = None) -> list[State]:  # noqa: C901
-        if v is None:
-            v = self.ev(e, st)
-        if isinstance(v, bool):
-            return [st] if v is t else []
-        if depth > MAX_EXPR_DEPTH:
-            return [st]
-        e = _strip(e)
-        why = At("the condition at line {line} " + ("holds" if t else "fails") + " on this path", e)
-        if isinstance(e, ast.Unary) and e.op.upper() == "NOT":
-            return self.refine(e.operand, not t, st, depth + 1)
-        if isinstance(e, ast.Binary):
-            op = e.op.upper()
-            if op in ("AND", "OR"):
-                both = (op == "AND") == t  # both sides have the value t
-                if both:
-                    return [s2 for s1 in self.refine(e.left, t, st, depth + 1)
-                            for s2 in self.refine(e.right, t, s1, depth + 1)]
-                return self.refine(e.left, t, st, depth + 1) + [
-                    s2 for s1 in self.refine(e.left, not t, st, depth + 1)
-                    for s2 in self.refine(e.right, t, s1, depth + 1)]
-            if op in ("=", "<>", "<", "<=", ">", ">="):
-                return [self.narrow(e, op, t, st, why)]
-        if isinstance(v, Token):
-            return [self.substitute(st, v, t, why)]
-        if isinstance(e, ast.NameRef):
-            k = self.key(e)
-            if k is not None:
-                out = dict(st)
-                out[k] = Fact(t, why)
-                return [out]
-        return [st]
-
-    def substitute(self, st: State, tok: Token, value: Any, why: str) -> State:
-        out = {k: (Fact(value, why) if f.value == tok else f) for k, f in st.items()}
-        if tok.key[0] == "present" and isinstance(value, bool) and isinstance(why, At):
-            self.set_presence(out, tok.key[1].lower(), value,
-                              At(f"Present({tok.key[1]}) is {'TRUE' if value else 'FALSE'} on this path "
-                                 "(line {line})", why.node))
-        return out
-
-    def set_presence(self, st: State, p: str, present: bool, why: str) -> None:
-        st[("p", p)] = Fact(present, why)
-        if present:
-            for other in self.siblings.get(p, ()):
-                st[("p", other)] = Fact(False, At(f"its alternative `{self.params[p].name}` is present: "
-                                                  + (why.template if isinstance(why, At) else why), why.node)
-                                        if isinstance(why, At) else why)
-
-    def narrow(self, e: ast.Binary, op: str, t: bool, st: State, why: str) -> State:
-        if not t:
-            op = {"=": "<>", "<>": "=", "<": ">=", "<=": ">", ">": "<=", ">=": "<"}[op]
-        for side, other, flipped in ((e.left, e.right, False), (e.right, e.left, True)):
-            side = _strip(side)
-            if not isinstance(side, ast.NameRef):
-                continue
-            k = self.key(side)
-            if k is None:
-                continue
-            c = self.ev(other, st)
-            if not av.known(c):
-                continue
-            if flipped:
-                op = {"<": ">", "<=": ">=", ">": "<", ">=": "<="}.get(op, op)
-            cur = st.get(k)
-            cur_v = cur.value if cur is not None else UNKNOWN
-            new: Any = UNKNOWN
-            if op == "=":
-                new = c
-            elif op == "<>" and isinstance(c, bool):
-                new = not c
-            elif op in ("<", "<=", ">", ">=") and is_number(c):
-                lo, hi = av.bounds(cur_v) or (float("-inf"), float("inf"))
-                if op in ("<", "<="):
-                    hi = min(hi, float(c))
-                else:
-                    lo = max(lo, float(c))
-                new = Range(lo, hi) if lo < hi else float(lo) if lo == hi else UNKNOWN
-            if new is UNKNOWN:
-                return st
-            if isinstance(cur_v, Token):
-                return self.substitute(st, cur_v, new, why)
-            out = dict(st)
-            out[k] = Fact(new, why)
-            return out
-        return st
-
-    # -- reasons -----------------------------------------------------------------------------------------------
-
-    def reasons(self, e: ast.Node, flow: list[State]) -> tuple[list[str], bool]:
-        """One sentence per datum the expression reads whose value is known; and whether it reads no routine
-        data at all (only literals, CONST data and Present)."""
-        out: list[str] = []
-        only_constants = True
-        seen: set = set()
-        for n in iter_nodes(e):
-            if isinstance(n, ast.Call) and n.name.key == "present" and len(n.args) == 1:
-                p = self.present_param(n)
-                if p is not None and p not in seen:
-                    seen.add(p)
-                    facts = [st.get(("p", p)) for st in flow]
-                    if facts and all(f is not None for f in facts):
-                        word = "present" if facts[0].value else "absent"
-                        out.append(f"`{self.params[p].name}` is {word} here: {self.render(_why(facts))}")
-            if not isinstance(n, ast.NameRef) or n.name.key in seen:
-                continue
-            k = self.key(n)
-            if k is not None:
-                only_constants = False
-                seen.add(n.name.key)
-                facts = [st.get(k) for st in flow]
-                if facts and all(f is not None and isinstance(f.value, Token) and
-                                     f.value.key == ("param", self.params.get(n.name.key, n).name) for f in facts):
-                    continue  # a parameter still holding what was passed: nothing to explain
-                if facts and all(f is not None for f in facts) and all(
-                        av.same(f.value, facts[0].value) for f in facts):
-                    why = self.render(_why(facts))
-                    if why.startswith(("assigned at", "its initial value", "the default of")):
-                        why += ", not changed since"
-                    out.append(f"`{n.name.text}` is {_describe(facts[0].value)} here: {why}")
-                continue
-            sym = self.types.symbol_of(n)
-            if sym is not None and sym.storage == "CONST" and sym.kind in ("data", "builtin-data"):
-                seen.add(n.name.key)
-                v = self.types.symbol_value(sym)
-                if v is not UNKNOWN:
-                    where = f" (line {self.line_of(sym)})" if sym.span is not None and sym.file is self.file else ""
-                    out.append(f"`{n.name.text}` is the constant {av.describe(v)}{where}")
-            elif sym is not None and sym.kind not in ("builtin-routine", "routine"):
-                only_constants = False
-        return out, only_constants
-
-    def line_of(self, sym: "Symbol") -> int:
-        return self.file.location(sym.span).line
-
-    # -- uses inside expressions: indexes and optional parameters ------------------------------------------------
 
     def inspect(self, e: ast.Node | None, flow: list[State], *, target: bool = False) -> None:
         if e is None or not flow:
@@ -607,7 +151,7 @@ class _Walker:
             return
         skip: set[int] = set()
         if target:
-            ref = _base_ref(e)
+            ref = base_ref(e)
             if ref is not None:
                 skip.add(id(ref))
         for n in iter_nodes(e):
@@ -659,25 +203,10 @@ class _Walker:
             if not bad:
                 continue
             certain = len(bad) == len(values) and all(is_number(v) for v in bad)
-            reasons, _ = self.reasons(idx, flow) if not isinstance(_strip(idx), ast.NumLit) else ([], True)
-            base = _base_ref(n.base)
+            reasons, _ = self.reasons(idx, flow) if not isinstance(strip_parens(idx), ast.NumLit) else ([], True)
+            base = base_ref(n.base)
             name = base.name.text if base is not None else "the array"
             self.out.indexes.append(IndexProblem(idx, name, dim + 1, size, bad[0], certain, reasons))
-
-    def invalidate_calls(self, e: ast.Node | None, flow: list[State]) -> list[State]:
-        """Forget data that function calls inside ``e`` may write through their arguments."""
-        if e is None or not flow or not self._call_writes:
-            return flow
-        keys: set = set()
-        for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call, self._writes_cache):
-                self._add_target(a.value, keys)
-        return self.forget(flow, keys) if keys else flow
-
-    def forget(self, flow: list[State], keys) -> list[State]:
-        if not keys:
-            return flow
-        return self.merge([{k: f for k, f in st.items() if k not in keys} for st in flow])
 
     # -- statements ------------------------------------------------------------------------------------------
 
@@ -721,7 +250,7 @@ class _Walker:
                 self.inspect(s.target, flow)
             self.inspect_args(s, flow)
             keys: set = set()
-            for a in _writes(self.types, s, self._writes_cache):
+            for a in call_writes(self.types, s, self._writes_cache):
                 self._add_target(a.value, keys)
             flow = self.forget(flow, keys)
             for a in s.args:
@@ -766,18 +295,11 @@ class _Walker:
             return self.forget(flow, keys)
         return flow
 
-    def _expr_writes(self, e: ast.Node) -> set:
-        keys: set = set()
-        for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call, self._writes_cache):
-                self._add_target(a.value, keys)
-        return keys
-
     def assignment(self, s: ast.Assignment, flow: list[State]) -> list[State]:
         self.inspect(s.value, flow)
         self.inspect(s.target, flow, target=True)
         flow = self.invalidate_calls(s.value, flow)
-        ref = _base_ref(s.target)
+        ref = base_ref(s.target)
         if ref is None or not flow:
             return flow
         sym = self.types.symbol_of(ref)
@@ -801,41 +323,6 @@ class _Walker:
             out.append(new)
         return self.merge(out)
 
-    def element_update(self, target: ast.Node, st: State, value: Any) -> Any:
-        """The whole value of ``a{i}.c := value``'s variable after the write, when every step is known."""
-        path = []
-        e = target
-        while isinstance(e, (ast.Index, ast.Component)):
-            path.append(e)
-            e = e.base
-        whole = self.ev(e, st)
-        if not isinstance(whole, list) or value is UNKNOWN:
-            return UNKNOWN
-        root = _deep_copy(whole)
-        cur: Any = root
-        steps: list[int] = []
-        for node in reversed(path):
-            if isinstance(node, ast.Index):
-                for i in node.indices:
-                    iv = self.ev(i, st)
-                    if not is_number(iv) or iv != int(iv):
-                        return UNKNOWN
-                    steps.append(int(iv) - 1)
-            else:
-                comps = self.types.env.components(self.types.of(node.base))
-                names = [c[0].lower() for c in comps] if comps else []
-                if node.name.key not in names:
-                    return UNKNOWN
-                steps.append(names.index(node.name.key))
-        for j, i in enumerate(steps):
-            if not isinstance(cur, list) or not 0 <= i < len(cur):
-                return UNKNOWN
-            if j == len(steps) - 1:
-                cur[i] = value
-            else:
-                cur = cur[i]
-        return root
-
     def condition(self, cond: ast.Node, stmt: ast.Node, flow: list[State], yes: list[State],
                   no: list[State]) -> None:
         """Record a condition that holds on no path (``yes`` empty) or on every path (``no`` empty): either its
@@ -843,7 +330,7 @@ class _Walker:
         if not flow or (yes and no) or not (yes or no):
             return
         first = bool(yes)
-        if isinstance(_strip(cond), ast.BoolLit):
+        if isinstance(strip_parens(cond), ast.BoolLit):
             return  # IF FALSE / IF TRUE is written on purpose; RL285 reports the dead code it makes
         reasons, only_constants = self.reasons(cond, flow)
         self.out.conditions.append(ConstantCondition(cond, stmt, first, reasons, only_constants))
@@ -924,7 +411,7 @@ class _Walker:
         self.inspect(s.subject, flow)
         out: list[State] = []
         rest = flow
-        subject = _strip(s.subject)
+        subject = strip_parens(s.subject)
         for case in s.cases:
             taken: list[State] = []
             left: list[State] = []
@@ -973,34 +460,3 @@ class _Walker:
                     st = self.narrow(ast.Binary("=", subject, v, subject.span), "=", False, st,
                                      At("the CASE at line {line} is not taken on this path", case))
         return st
-
-
-def _writes(types: "TaskTypes", call: ast.Node, cache: dict | None = None) -> list[ast.Argument]:
-    """The arguments a call may write. A built-in whose catalog entry is not fully verified (confidence below
-    ``high``) may write any of them: such entries have been seen to list an output parameter as IN
-    (GetTaskName's ``\\TaskNo``), and a value wrongly kept would make a condition look constant."""
-    if cache is not None:
-        hit = cache.get(id(call))
-        if hit is None:
-            hit = cache[id(call)] = _writes(types, call)
-        return hit
-    site = types.call(call) if not isinstance(call, ast.LateCall) else None
-    if site is not None and site.signature is not None and site.signature.builtin and \
-            site.signature.confidence != "high":
-        return [a for a in call.args if a.value is not None and a.kind != "conditional"]
-    return written_arguments(types, call, ref=False)
-
-
-def _deep_copy(v: Any) -> Any:
-    return [_deep_copy(x) for x in v] if isinstance(v, list) else v
-
-
-def _describe(v: Any) -> str:
-    if isinstance(v, Token):
-        return f"the value passed for `{v.key[1]}`" if v.key[0] == "param" else f"the answer of Present({v.key[1]})"
-    return av.describe(v)
-
-
-def _why(facts: list[Fact]) -> "str | At":
-    whys = {f.why for f in facts}
-    return facts[0].why if len(whys) == 1 else "so on every path that reaches it"
