@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from rapidlint.semantic import absvalues as av
+from rapidlint.semantic import dataflow_calls as calls_mod
 from rapidlint.semantic.absvalues import Range
 from rapidlint.semantic.dataflow_eval import At, Evaluator, Fact, State, base_ref, call_writes, strip_parens
 from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes
@@ -115,19 +116,31 @@ class DataFlow:
         self.types = types
         self._done: dict[int, RoutineFlow] = {}
         self._calls: dict[int, dict[int, list[ast.Call]]] = {}  # file → routine → function calls in it
+        self._shapes: dict[int, Any] = {}
+        self.summaries: dict[tuple, tuple] = {}  # (callee, argument values) → (exits, parameter keys)
 
     def of(self, r: ast.Routine, file: "ParsedFile") -> RoutineFlow:
         hit = self._done.get(id(r))
         if hit is None:
-            calls = self._calls.get(id(file))
-            if calls is None:
-                calls = self._calls[id(file)] = {}
-                for site in self.types.calls_in(file):
-                    if isinstance(site.node, ast.Call) and site.routine is not None:
-                        calls.setdefault(id(site.routine), []).append(site.node)
             hit = self._done[id(r)] = RoutineFlow() if r.syntax_errors else \
-                _Walker(r, file, self.types, calls.get(id(r))).run()
+                _Walker(r, file, self.types, self.calls_of(file, r), owner=self).run()
         return hit
+
+    def calls_of(self, file: "ParsedFile", r: ast.Routine) -> list[ast.Call]:
+        """The function calls inside ``r`` (grouped once per file from the type checker's call sites)."""
+        calls = self._calls.get(id(file))
+        if calls is None:
+            self.types.ensure(file)
+            calls = self._calls[id(file)] = {}
+            for site in self.types.calls_in(file):
+                if isinstance(site.node, ast.Call) and site.routine is not None:
+                    calls.setdefault(id(site.routine), []).append(site.node)
+        return calls.get(id(r), [])
+
+    def callee_shape(self, callee: ast.Routine) -> "calls_mod.CalleeShape | None":
+        if id(callee) not in self._shapes:
+            self._shapes[id(callee)] = calls_mod.callee_shape(callee)
+        return self._shapes[id(callee)]
 
 
 def task_dataflow(tctx: "TaskContext") -> DataFlow:
@@ -137,14 +150,26 @@ def task_dataflow(tctx: "TaskContext") -> DataFlow:
 class _Walker(Evaluator):
     """The walk over one routine's statements; its findings go to :attr:`out`."""
 
-    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None):
-        super().__init__(r, file, types, calls)
+    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None, *,
+                 owner: DataFlow | None = None, ref_params: frozenset[str] = frozenset(), summary_depth: int = 0,
+                 stack: tuple = ()):
+        super().__init__(r, file, types, calls, ref_params)
         self.out = RoutineFlow()
+        self.owner = owner
+        self.summary_depth = summary_depth  # > 0: this walk summarises a call (its findings are dropped)
+        self.stack = stack  # the routines whose summaries led here
+        self.exits: list | None = None  # collected when summarising: (state, RETURN value or FALLS)
+
+    def user_call(self, e: ast.Call, st: State) -> Any:
+        if self.owner is None:
+            return UNKNOWN
+        return calls_mod.function_value(self, e, st)
 
     def inspect(self, e: ast.Node | None, flow: list[State], *, target: bool = False) -> None:
         if e is None or not flow:
             return
         start, end = e.span.start, e.span.end
+        flow = self.invalidate_calls(e, flow)  # a call inside may write what a later index reads
         has_index = self.text.find("{", start, end) >= 0
         has_optional = self._opt_names is not None and self._opt_names.search(self.text, start, end) is not None
         if not (has_index or has_optional):
@@ -211,7 +236,10 @@ class _Walker(Evaluator):
     # -- statements ------------------------------------------------------------------------------------------
 
     def run(self) -> RoutineFlow:
-        self.seq(self.r.body, [self.entry()], 0)
+        end = self.seq(self.r.body, [self.entry()], 0)
+        if self.exits is not None:
+            self.exits.extend((st, calls_mod.FALLS) for st in end)
+            return self.out
         for h in self.r.handlers:
             self.seq(h.body, [self.generic()], 0)
         return self.out
@@ -252,7 +280,8 @@ class _Walker(Evaluator):
             keys: set = set()
             for a in call_writes(self.types, s, self._writes_cache):
                 self._add_target(a.value, keys)
-            flow = self.forget(flow, keys)
+            flow = self.call_effect(s, flow, keys) if t is ast.ProcCall and keys and self.owner else \
+                self.forget(flow, keys)
             for a in s.args:
                 flow = self.invalidate_calls(a.value, flow)
             if t is ast.ProcCall:
@@ -284,6 +313,8 @@ class _Walker(Evaluator):
             return self.test_stmt(s, flow, depth)
         if t in (ast.Return, ast.Raise):
             self.inspect(s.value, flow)
+            if t is ast.Return and self.exits is not None:
+                self.exits.extend((st, self.ev(s.value, st) if s.value is not None else None) for st in flow)
             if t is ast.Raise and self.resumes and flow:
                 return [self.generic()]
             return []
@@ -294,6 +325,20 @@ class _Walker(Evaluator):
             self._add_target(s.target, keys)
             return self.forget(flow, keys)
         return flow
+
+    def call_effect(self, s: ast.ProcCall, flow: list[State], keys: set) -> list[State]:
+        """The states after a call of a user PROC that writes routine data: what its summary says the data holds,
+        unknown where there is no summary."""
+        out = []
+        why = At(f"set by {s.name.text} at line {{line}}", s)
+        for st in flow:
+            effect = calls_mod.procedure_effect(self, s, st)
+            new = {k: f for k, f in st.items() if k not in keys}
+            for k, v in (effect or {}).items():
+                if v is not UNKNOWN:
+                    new[k] = Fact(v, why)
+            out.append(new)
+        return self.merge(out)
 
     def assignment(self, s: ast.Assignment, flow: list[State]) -> list[State]:
         self.inspect(s.value, flow)
@@ -409,6 +454,7 @@ class _Walker(Evaluator):
 
     def test_stmt(self, s: ast.Test, flow: list[State], depth: int) -> list[State]:
         self.inspect(s.subject, flow)
+        flow = self.invalidate_calls(s.subject, flow)
         out: list[State] = []
         rest = flow
         subject = strip_parens(s.subject)

@@ -75,8 +75,11 @@ def base_ref(e: ast.Node) -> ast.NameRef | None:
 class Evaluator:
     """One routine's tracked data, states and expression values (the walk is :class:`dataflow._Walker`)."""
 
-    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None):
+    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None,
+                 ref_params: frozenset[str] = frozenset()):
         self.r = r
+        self.ref_params = ref_params  # VAR/INOUT parameters tracked all the same (a summary's walk of a callee)
+        self.entry_override: State = {}
         self.file = file
         self.types = types
         self.text = types.lower_text(file)
@@ -129,7 +132,7 @@ class Evaluator:
         if sym is not None and sym.routine is self.r:
             if sym.kind == "data" and sym.storage == "VAR" and isinstance(sym.node, ast.DataDecl):
                 k = id(sym)
-            elif sym.kind == "param" and sym.storage is None:
+            elif sym.kind == "param" and (sym.storage is None or sym.key in self.ref_params):
                 k = id(sym)
             elif sym.kind == "for":
                 k = id(sym)
@@ -212,6 +215,7 @@ class Evaluator:
                 elif not d.dims and d.type.key in _DEFAULTS:
                     v = _DEFAULTS[d.type.key]
                     st[id(sym)] = Fact(v, At("the default of a VAR declared without a value (line {line})", d))
+        st.update(self.entry_override)
         return st
 
     def generic(self) -> State:
@@ -325,6 +329,11 @@ class Evaluator:
             k = self.ev(e.args[1].value, st)
             if is_number(k) and k == int(k) and 1 <= k <= len(shape) and shape[int(k) - 1] is not None:
                 return float(shape[int(k) - 1])
+            return UNKNOWN
+        return self.user_call(e, st)
+
+    def user_call(self, e: ast.Call, st: State) -> Any:
+        """The value of a call of a user FUNC (the walk summarises the callee; here: unknown)."""
         return UNKNOWN
 
     def present_param(self, e: ast.Call) -> str | None:
@@ -337,6 +346,10 @@ class Evaluator:
     # -- refinement ------------------------------------------------------------------------------------------
 
     def split(self, cond: ast.Node, flow: list[State]) -> tuple[list[State], list[State]]:
+        """The states in which ``cond`` holds, and those in which it fails. Data that a function call inside the
+        condition may write is unknown throughout it (RAPID evaluates left to right, so a read after the call
+        sees the new value)."""
+        flow = self.invalidate_calls(cond, flow)
         yes, no = [], []
         for st in flow:
             v = self.ev(cond, st)

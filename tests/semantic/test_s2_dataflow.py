@@ -68,8 +68,8 @@ CONSTANT_PASS = {
                                    decls="    VAR num n := 0;\n"),
     "passed to a VAR parameter": routine("    Incr n;\n    IF n = 0 Stop;\n", decls="    VAR num n := 0;\n"),
     "passed to a user routine's VAR parameter": routine(
-        "    bump n;\n    IF n = 0 Stop;\n", decls="    VAR num n := 0;\n",
-        extra="  PROC bump(VAR num k)\n    k := k + 1;\n  ENDPROC\n"),
+        "    bump n;\n    IF n = 0 Stop;\n", decls="    VAR num n := 0;\n", data="  VAR num nStep := 1;\n",
+        extra="  PROC bump(VAR num k)\n    k := k + nStep;\n  ENDPROC\n"),
     "written by a function through INOUT": routine(
         "    IF f(n) > 0 AND n = 0 Stop;\n", decls="    VAR num n := 0;\n",
         extra="  FUNC num f(INOUT num k)\n    k := 2;\n    RETURN k;\n  ENDFUNC\n"),
@@ -244,3 +244,33 @@ def test_non_integer_index():
     text = routine("    t{1.5} := 0;\n", decls="    VAR num t{5};\n")
     assert found(text, "RL289") == [(4, "error")]
     assert messages(text, "RL289") == ["index 1.5 of `t` is not a whole number"]
+
+
+# ----------------------------------------------------------------------------------------- calls of user routines
+
+_CALLEES = ("  PROC flip(VAR num k)\n    IF k < 0 k := -k;\n  ENDPROC\n"
+            "  FUNC num mag(num k)\n    IF k >= 0 THEN\n      RETURN k;\n    ELSE\n      RETURN -k;\n    ENDIF\n"
+            "  ENDFUNC\n"
+            "  FUNC num bump(INOUT num k)\n    k := k + 100;\n    RETURN 1;\n  ENDFUNC\n"
+            "  FUNC bool isSim()\n    RETURN TRUE;\n  ENDFUNC\n")
+
+
+def test_procedure_summary_sets_the_var_argument():
+    text = routine("    flip w;\n    IF w = 1 Stop;\n", decls="    VAR num w := -1;\n", extra=_CALLEES)
+    assert found(text, "RL288") == [(5, "warning")]
+    assert "`w` is 1 here: set by flip at line 4" in messages(text, "RL288")[0]
+
+
+def test_function_summary_gives_the_value():
+    text = routine("    r := mag(-1);\n    IF r = 1 Stop;\n", decls="    VAR num r;\n", extra=_CALLEES)
+    assert found(text, "RL288") == [(5, "warning")]
+
+
+@pytest.mark.parametrize("body", [
+    "    r := mag(x);\n    IF r = 1 Stop;\n",  # the argument is not known
+    "    IF bump(r) > 100 OR r = 0 Stop;\n",  # bump writes r before `r = 0` is read
+    "    IF isSim() Stop;\n",  # no argument: a configuration switch
+])
+def test_no_summary(body):
+    text = routine(body, head="PROC p(num x)", decls="    VAR num r := 0;\n", extra=_CALLEES)
+    assert found(text, "RL288") == []
