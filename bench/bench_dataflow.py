@@ -7,11 +7,13 @@ parse is shared and included, as every semantic run needs it):
 
 * the generated 2 000-line module (bench/gen_module.py) and the whole real corpus (../shared/corpus/rapid);
 * for each: the semantic tier with every rule, the same without the rules that read the data-flow analysis
-  (RL285, RL287, RL288, RL289 — they are the only readers, so the difference is the analysis plus those rules),
-  and the share of the first that the difference is.
+  (RL285, RL287, RL288, RL289 — the only readers, so the analysis does not run), the time spent inside the
+  analysis during the first (``DataFlow.of`` is wrapped by this script), and its share of the tier — also as the
+  difference of the two runs, which includes the four rules but carries the noise of two measurements.
 
-The target is a share of at most 25 %. Runs of both selections alternate, so both see the same drift of a shared
-machine. Nothing here asserts a figure; bench/run.py prints the same rows in its table.
+The target is a share of at most 25 %. Figures are CPU time of this process (on a shared machine wall time
+drifts with the load); runs of both selections alternate. Nothing here asserts a figure; bench/run.py prints the
+same rows in its table. Run against a tree without the analysis, the analysis rows read 0.
 """
 
 from __future__ import annotations
@@ -46,8 +48,29 @@ def _linters():
 
 
 
+def _analysis_clock():
+    """Wrap DataFlow.of so that the CPU time spent inside the analysis is summed (None before this branch)."""
+    try:
+        from rapidlint.semantic import dataflow
+    except ImportError:
+        return None
+    spent = [0.0]
+    original = dataflow.DataFlow.of
+
+    def timed(self, r, file):
+        t0 = time.process_time()
+        try:
+            return original(self, r, file)
+        finally:
+            spent[0] += time.process_time() - t0
+
+    dataflow.DataFlow.of = timed
+    return spent
+
+
 def measure(repeats: int) -> dict:
     with_flow, without = _linters()
+    spent = _analysis_clock()
     text = gen_module.generate(1)
     jobs = {"module (2 000 lines)": lambda linter: linter.lint_source(text, "bench_module.mod")}
     if CORPUS.is_dir():
@@ -55,15 +78,20 @@ def measure(repeats: int) -> dict:
     out = {}
     for name, job in jobs.items():
         job(with_flow), job(without)  # warm-up: catalog, parse tables, bytecode
-        a, b = [], []
+        a, b, inside = [], [], []
         for _ in range(repeats):
             for linter, samples in ((with_flow, a), (without, b)):
-                t0 = time.perf_counter()
+                before = spent[0] if spent else 0.0
+                t0 = time.process_time()
                 job(linter)
-                samples.append(time.perf_counter() - t0)
+                samples.append(time.process_time() - t0)
+                if linter is with_flow and spent is not None:
+                    inside.append(spent[0] - before)
         full, rest = statistics.median(a), statistics.median(b)
-        out[name] = {"semantic tier": full, "without data-flow rules": rest,
-                     "share": (full - rest) / full if full > 0 else 0.0, "runs": repeats}
+        analysis = statistics.median(inside) if inside else 0.0
+        out[name] = {"semantic tier": full, "without data-flow rules": rest, "analysis": analysis,
+                     "share": analysis / full if full > 0 else 0.0,
+                     "share by difference": (full - rest) / full if full > 0 else 0.0, "runs": repeats}
     return out
 
 
@@ -72,9 +100,11 @@ def rows(results: dict) -> list[tuple[str, str, str]]:
     out = []
     for name, r in results.items():
         section = f"data-flow analysis, {name}"
-        out.append((section, "semantic tier (RL2), in-process (warm)", f"{r['semantic tier'] * 1000:.0f} ms"))
+        out.append((section, "semantic tier (RL2), CPU, in-process (warm)", f"{r['semantic tier'] * 1000:.0f} ms"))
         out.append((section, "  without RL285/RL287/RL288/RL289", f"{r['without data-flow rules'] * 1000:.0f} ms"))
-        out.append((section, "  share of the tier (target <= 25 %)", f"{r['share'] * 100:.1f} %"))
+        out.append((section, "  inside the analysis (DataFlow.of)", f"{r['analysis'] * 1000:.0f} ms"))
+        out.append((section, "  its share of the tier (target <= 25 %)", f"{r['share'] * 100:.1f} %"))
+        out.append((section, "  share by difference of the two runs", f"{r['share by difference'] * 100:.1f} %"))
     return out
 
 

@@ -9,6 +9,8 @@ Rows (targets printed next to the figures):
   (bench/setup_peers.sh; never imported). Ratios are given both ways: whole command against whole command,
   and with each tool's start-up (the same command on a 6-line file) subtracted;
 * the whole real corpus (../shared/corpus/rapid): files/s and lines/s, in-process and as a command;
+* the data-flow analysis's share of the semantic tier, on the module and the corpus (bench/bench_dataflow.py;
+  CPU time);
 * the 14-block orange pyramid with every rule and the cell (helpers of bench/bench_pyramid.py); IK per target
   and FK per call (bench/bench_kinematics.py's timer, the seed robot);
 * CLI start-up: ``rapidlint --version``, and a 6-line file with and without the execution tier;
@@ -352,6 +354,22 @@ def corpus_rows(args, rows: list[Row], results: dict) -> None:
     results["corpus"].update(command_one=one.__dict__, command=cli.__dict__)
 
 
+def dataflow_rows(args, rows: list[Row], results: dict) -> None:
+    """The data-flow analysis's share of the semantic tier (bench/bench_dataflow.py), module and corpus."""
+    import bench_dataflow
+
+    measured = bench_dataflow.measure(args.repeats)
+    results["dataflow"] = measured
+    for name, r in measured.items():
+        section = f"data-flow analysis, {name}"
+        rows.append(Row(section, "semantic tier (RL2), in-process (warm)", "", fmt_s(r["semantic tier"])))
+        rows.append(Row(section, "  without the rules that read it (RL285/RL287/RL288/RL289)", "",
+                        fmt_s(r["without data-flow rules"])))
+        rows.append(Row(section, "  inside the analysis", "", fmt_s(r["analysis"]),
+                        target="<= 25 % of the tier", note=f"{r['share'] * 100:.1f} % of the tier "
+                        f"({r['share by difference'] * 100:.1f} % by the difference of the two runs)"))
+
+
 def _execution_available() -> str | None:
     try:
         import rapidlint.execution.interpreter  # noqa: F401
@@ -575,6 +593,7 @@ def main() -> int:
     results: dict = {}
     module_rows(args, rows, results)
     corpus_rows(args, rows, results)
+    dataflow_rows(args, rows, results)
     execution_rows(args, rows, results)
     startup_rows(args, rows, results)
     growth_rows(args, rows, results)
@@ -585,7 +604,7 @@ def main() -> int:
     print("median over repeats; cpu = user + system time of the process (*: of this process only, its workers "
           "not counted; commands count their workers); peak memory: heap = tracemalloc peak of the call in this "
           "process, rss = the command's max resident set (main process)\n")
-    order = ["generated", "real corpus", "execution tier", "command start-up", "growth"]
+    order = ["generated", "real corpus", "data-flow", "execution tier", "command start-up", "growth"]
     rows.sort(key=lambda r: next(i for i, p in enumerate(order) if r.section.startswith(p)))
     print_table(rows)
     if args.profile:

@@ -118,6 +118,7 @@ class DataFlow:
         self._calls: dict[int, dict[int, list[ast.Call]]] = {}  # file → routine → function calls in it
         self._shapes: dict[int, Any] = {}
         self.summaries: dict[tuple, tuple] = {}  # (callee, argument values) → (exits, parameter keys)
+        self.static_callees: dict[int, tuple | None] = {}  # call → what dataflow_calls needs of its callee
 
     def of(self, r: ast.Routine, file: "ParsedFile") -> RoutineFlow:
         hit = self._done.get(id(r))
@@ -458,6 +459,13 @@ class _Walker(Evaluator):
         out: list[State] = []
         rest = flow
         subject = strip_parens(s.subject)
+        if not (isinstance(subject, ast.NameRef) and self.key(subject) is not None) and \
+                all(self.ev(s.subject, st) is UNKNOWN for st in flow):
+            # nothing to decide or refine: every CASE and the DEFAULT start from the flow as it is
+            for case in s.cases:
+                out += self.seq(case.body, flow, depth + 1)
+            out += self.seq(s.default, flow, depth + 1) if s.default is not None else flow
+            return self.merge(out)
         for case in s.cases:
             taken: list[State] = []
             left: list[State] = []

@@ -49,32 +49,22 @@ def summarise(walker: "_Walker", call: ast.Node, st: dict) -> tuple[list, dict[s
     """Walk the callee of ``call`` (a Call or ProcCall) for the values of state ``st``: its exits
     ``[(state, value or FALLS)]`` and the caller's key of each VAR/INOUT parameter tracked, by parameter key;
     None when the call is not summarised."""
-    if walker.summary_depth >= MAX_DEPTH or walker.resumes or not call.args:
+    if walker.summary_depth >= MAX_DEPTH or walker.resumes or not call.args or walker.owner is None:
+        return None
+    owner = walker.owner
+    static = owner.static_callees.get(id(call), False)
+    if static is False:
+        static = owner.static_callees[id(call)] = _static(walker.types, call, owner)
+    if static is None:
+        return None
+    site, callee, cfile, shape, params = static
+    if id(callee) in walker.stack or callee is walker.r:
         return None
     types = walker.types
-    site = types.call(call)
-    sig = site.signature if site is not None else None
-    if sig is None or sig.builtin or not sig.trusted or site.binding is None or not isinstance(sig.node, ast.Routine):
-        return None
-    callee: ast.Routine = sig.node
-    if callee.syntax_errors or callee.handlers or id(callee) in walker.stack or id(callee) == id(walker.r):
-        return None
-    home = types.symbols.home(callee)
-    if home is None:
-        return None
-    cfile = home[0]
-    owner = walker.owner
-    shape = owner.callee_shape(callee)
-    if shape is None:
-        return None
-    params = {k: sym for k, syms in types.symbols.routine_symbols(callee).items() for sym in syms
-              if sym.kind == "param" and sym.routine is callee}
     override: dict = {}
     refs: dict[str, Any] = {}
     present: set[str] = set()
     why = At(f"passed to {callee.name.text} at line {{line}}", call)
-    if site.binding.problems:
-        return None
     for a, p, slot in zip(call.args, site.binding.params, site.binding.slots):
         if p is None or a.kind == "conditional" or (slot is not None and len(slot.params) > 1 and a.name is None):
             # unbound, \Arg?x (present only if the caller's caller passed it), or a positional argument of a
@@ -117,6 +107,27 @@ def summarise(walker: "_Walker", call: ast.Node, st: dict) -> tuple[list, dict[s
         hit = owner.summaries[cache_key] = (sub.exits, {p: id(params[p]) for p in refs})
     exits, param_keys = hit
     return exits, {p: (refs[p], param_keys[p]) for p in refs}
+
+
+def _static(types, call: ast.Node, owner) -> tuple | None:
+    """What does not depend on the state: the call site, the callee, its file and shape, its parameters; None
+    when the callee is not a user routine that can be summarised."""
+    site = types.call(call)
+    sig = site.signature if site is not None else None
+    if sig is None or sig.builtin or not sig.trusted or site.binding is None or not isinstance(sig.node, ast.Routine):
+        return None
+    if site.binding.problems:
+        return None
+    callee: ast.Routine = sig.node
+    if callee.syntax_errors or callee.handlers:
+        return None
+    home = types.symbols.home(callee)
+    shape = owner.callee_shape(callee) if home is not None else None
+    if shape is None:
+        return None
+    params = {k: sym for k, syms in types.symbols.routine_symbols(callee).items() for sym in syms
+              if sym.kind == "param" and sym.routine is callee}
+    return site, callee, home[0], shape, params
 
 
 def function_value(walker: "_Walker", call: ast.Call, st: dict) -> Any:

@@ -56,14 +56,9 @@ def strip_parens(e: ast.Node) -> ast.Node:
     return e
 
 
-def _sig(v: Any) -> Any:
-    if isinstance(v, list):
-        return tuple(_sig(x) for x in v)
-    if isinstance(v, bool):
-        return ("b", v)
-    if is_number(v):
-        return float(v)
-    return v
+def _same(a: Any, b: Any) -> bool:
+    """The same abstract value (TRUE is not the number 1 here)."""
+    return a is b or (type(a) is type(b) and a == b) or (is_number(a) and is_number(b) and a == b)
 
 
 def base_ref(e: ast.Node) -> ast.NameRef | None:
@@ -235,21 +230,21 @@ class Evaluator:
 
     @staticmethod
     def merge(flow: list[State]) -> list[State]:
+        """The flow without duplicate states (same values; differing reasons become "every path"), joined into
+        one state when more than :data:`MAX_STATES` remain."""
         if len(flow) <= 1:
             return flow
-        seen: dict[tuple, int] = {}
         out: list[State] = []
         for st in flow:
-            sig = tuple(sorted(((repr(k), _sig(f.value)) for k, f in st.items()), key=lambda x: x[0]))
-            i = seen.get(sig)
-            if i is None:
-                seen[sig] = len(out)
-                out.append(st)
-            else:
-                prev = out[i]
-                if any(prev[k].why != st[k].why for k in st):
+            for i, prev in enumerate(out):
+                if prev is st or prev == st:
+                    break
+                if prev.keys() == st.keys() and all(_same(f.value, st[k].value) for k, f in prev.items()):
                     out[i] = {k: f if f.why == st[k].why else Fact(f.value, "so on every path that reaches it")
                               for k, f in prev.items()}
+                    break
+            else:
+                out.append(st)
         if len(out) <= MAX_STATES:
             return out
         first, rest = out[0], out[1:]

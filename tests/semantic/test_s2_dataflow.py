@@ -6,6 +6,8 @@ pass cases are the look-alikes that must stay quiet (real programs do these thin
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from tests.semantic.test_s2_rules import lint
@@ -274,3 +276,30 @@ def test_function_summary_gives_the_value():
 def test_no_summary(body):
     text = routine(body, head="PROC p(num x)", decls="    VAR num r := 0;\n", extra=_CALLEES)
     assert found(text, "RL288") == []
+
+
+# ------------------------------------------------------------------------------------------------ the fixture
+
+FIXTURE = Path(__file__).resolve().parents[2] / "fixtures" / "semantic" / "s2" / "dataflow_station.mod"
+
+# line -> (code, severity); every other line (the look-alikes next to each defect) has none of these codes
+FIXTURE_EXPECTED = {
+    8: ("RL219", "error"),  # component Row repeats row
+    18: ("RL288", "warning"),  # nTries is 0: never incremented
+    19: ("RL285", "warning"),  # … so the branch is dead
+    24: ("RL288", "info"),  # a CONST switch: info
+    25: ("RL285", "info"),
+    34: ("RL289", "warning"),  # FOR from 0
+    37: ("RL289", "error"),  # k is 6, nWeights has 5
+    40: ("RL285", "warning"),  # after RETURN
+    47: ("RL287", "error"),  # Layer in the ELSE of Present(Layer)
+}
+
+
+def test_fixture_findings_at_their_lines():
+    from rapidlint import lint_paths
+
+    report = lint_paths([FIXTURE], no_plugins=True)
+    got = {d.location.line: (d.code, d.severity.value) for d in report.diagnostics
+           if d.code in ("RL219", "RL285", "RL287", "RL288", "RL289")}
+    assert got == FIXTURE_EXPECTED
