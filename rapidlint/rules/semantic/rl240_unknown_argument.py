@@ -1,6 +1,8 @@
+import dataclasses
+
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule
-from rapidlint.semantic.types import issue_violations
+from rapidlint.semantic.types import issue_violations, task_types
 
 
 class UnknownArgument(Rule):
@@ -9,7 +11,9 @@ class UnknownArgument(Rule):
     ## What
     `\\Name`, `\\Name:=value` or `Name:=value` where the instruction, function or user routine has no parameter
     called `Name` (checked against the built-in catalog and the task's own PROC/FUNC declarations; routines the
-    catalog knows only partly are not checked).
+    catalog knows only partly are not checked). An error, except for a built-in whose catalog entry is marked as
+    not complete (confidence below high: option instructions such as ArcMoveExtJ, whose arguments were taken from
+    real programs) — there the argument may exist on the controller, so it is a warning.
 
     ## Why
     The controller refuses to load the module ("argument error"). Generated code often invents optional
@@ -37,4 +41,21 @@ class UnknownArgument(Rule):
                      "  ENDPROC\nENDMODULE\n")
 
     def check(self, ctx):
-        yield from issue_violations(ctx, "arg-unknown")
+        sites = None
+        for v in issue_violations(ctx, "arg-unknown"):
+            if sites is None:
+                sites = [s for s in ctx.analysis(task_types).calls_in(ctx.file)
+                         if s.signature is not None and s.signature.builtin and s.signature.confidence != "high"]
+            site = next((s for s in sites if v.span is not None and
+                         s.node.span.start <= v.span.start and v.span.end <= s.node.span.end), None)
+            if site is None:
+                yield v
+                continue
+            entry = ctx.catalog.lookup(site.name) if ctx.catalog is not None else None
+            notes = getattr(entry, "notes", None)
+            yield dataclasses.replace(
+                v, severity=Severity.warning,
+                message=f"{v.message} as far as the catalog knows (its entry for {site.name} is incomplete)",
+                hint=(f"{site.name}'s catalog entry is incomplete" + (f" ({notes})" if notes else "") +
+                      ": if the controller's option has this argument, nothing is wrong; otherwise "
+                      + (v.hint[0].lower() + v.hint[1:] if v.hint else "remove it")))
