@@ -22,8 +22,9 @@ def test_unused_kinds_and_severities():
             "  TRAP onPart\n    Stop;\n  ENDTRAP\nENDMODULE\n")
     got = findings(text)
     assert [(c, s, line) for c, s, line, _ in got] == [
-        ("RL217", "info", 2), ("RL217", "warning", 3), ("RL217", "info", 5), ("RL217", "warning", 7),
-        ("RL218", "info", 12), ("RL218", "warning", 15), ("RL218", "warning", 18), ("RL218", "warning", 21)]
+        # unused declarations are info: they never make a program fail (docs/policy.md)
+        ("RL217", "info", 2), ("RL217", "info", 3), ("RL217", "info", 5), ("RL217", "info", 7),
+        ("RL218", "info", 12), ("RL218", "info", 15), ("RL218", "info", 18), ("RL218", "info", 21)]
     assert "never connected" in got[-1][3]
 
 

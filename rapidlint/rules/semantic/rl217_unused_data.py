@@ -7,9 +7,10 @@ class UnusedData(Rule):
     """A VAR or CONST that nothing in the task uses.
 
     ## What
-    Data declared in a routine or LOCAL to a module that no statement, expression or declaration refers to is a
-    warning. Global module data nobody in the task uses is info: a PC application (Robot Web Services, PC SDK) may
-    read it by name. Never reported: `PERS` (persistents are shared with other tasks and tools), data of system
+    Data declared in a routine or LOCAL to a module that no statement, expression or declaration refers to, and
+    global module data nobody in the task uses (a PC application — Robot Web Services, PC SDK — may read that by
+    name, so its deletion is an unsafe fix). Info: unused data never makes a program fail (see the severity
+    policy in docs/policy.md). Never reported: `PERS` (persistents are shared with other tasks and tools), data of system
     modules, of modules shared by several programs, global data of tasks without an entry routine and of modules
     that no other module uses and that hold no entry routine (libraries for programs not given), data named in a
     string (`GetDataVal "count", …`) and every module's data when the task reads data by computed names, and files
@@ -33,7 +34,7 @@ class UnusedData(Rule):
     code = "RL217"
     name = "unused-data"
     tier = Tier.semantic
-    severity = Severity.warning
+    severity = Severity.info
     summary = "VAR or CONST that is never used"
     fixable = True
     examples_pass = ("MODULE m\n  PROC main()\n    VAR num n;\n    n := 1;\n  ENDPROC\nENDMODULE\n",)
@@ -76,7 +77,6 @@ def _report(refs, sym, f, *, module_level):
                 "declaration")
     yield Violation(
         f"{sym.storage} {sym.type} `{sym.name}` is declared in {where} but never used", sym.span,
-        severity=Severity.info if glob else None,
         hint=hint,
         fix=delete(_line_span(f, sym.node.span), f"delete the declaration of {sym.name}", unsafe=glob),
         routine=sym.routine.name.text if sym.routine is not None else None)

@@ -7,9 +7,10 @@ class UnusedRoutine(Rule):
     """A PROC, FUNC or TRAP that nothing in the task calls or connects.
 
     ## What
-    A FUNC never called, a PROC with parameters never called, or a LOCAL routine its module never calls is a
-    warning; a TRAP no CONNECT names never runs (warning). A global PROC without parameters is only info: it may be
-    a service routine started from the FlexPendant or an event routine named in the system parameters. Never
+    A FUNC never called, a PROC with parameters never called, a LOCAL routine its module never calls, a TRAP no
+    CONNECT names (it never runs), and a global PROC without parameters (it may be a service routine started from
+    the FlexPendant or an event routine named in the system parameters). Info: a routine that never runs makes
+    no program fail (see the severity policy in docs/policy.md). Never
     reported: the entry routine, routines of system modules, of modules shared by several programs, global routines
     of tasks without an entry routine and of modules that no other module uses and that hold no entry routine
     (libraries for programs not given), routines named in a string (late binding `%"name"%`, `CallByVar`), every
@@ -35,7 +36,7 @@ class UnusedRoutine(Rule):
     code = "RL218"
     name = "unused-routine"
     tier = Tier.semantic
-    severity = Severity.warning
+    severity = Severity.info
     summary = "Routine that is never called (TRAP never connected)"
     examples_pass = ("MODULE m\n  VAR num a;\n  PROC main()\n    a := twice(2);\n  ENDPROC\n"
                      "  FUNC num twice(num x)\n    RETURN 2 * x;\n  ENDFUNC\nENDMODULE\n",)
@@ -74,7 +75,6 @@ def _finding(routine, sym):
                               "or delete the TRAP")
     if routine.kind == "PROC" and not routine.params and not sym.local:
         return Violation(f"PROC {name} is not called from the program", routine.name.span,
-                         severity=Severity.info,
                          hint="fine if it is a service routine or an event routine; otherwise call it or delete it")
     kind = "FUNC" if routine.kind == "FUNC" else ("LOCAL PROC" if sym.local else "PROC")
     return Violation(f"{kind} {name} is never called", routine.name.span, hint="call it or delete it")

@@ -28,7 +28,7 @@ class MixedLineEndings(Rule):
     code = "RL117"
     name = "mixed-line-endings"
     tier = Tier.structural
-    severity = Severity.warning
+    severity = Severity.info
     summary = "File mixes line endings"
     examples_pass = ("MODULE m\r\nENDMODULE\r\n",)
     examples_fail = ("MODULE m\r\n  VAR num n;\nENDMODULE\r\n", "MODULE m\r\r\nENDMODULE\r\r\n")
