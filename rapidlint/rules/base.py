@@ -46,6 +46,18 @@ Code numbering: a prefix of capitals and three digits. The first digit is the ti
 own findings), ``1xx`` structural, ``2xx`` semantic, ``3xx`` execution. The core owns the prefix ``RL``; a plugin
 claims its own prefix by using it.
 
+Severity follows one policy (docs/policy.md): **error** — the controller rejects the program at load, or the code
+fails every time it runs; **warning** — it can fail on some path or with some data; **info** — an assumption or
+style. A finding between two classes takes the lower one. Set the rule's usual class as ``severity`` and override
+it per finding with ``Violation(severity=…)``.
+
+Fixes (``Violation(fix=…)``, built with :func:`replace`, :func:`insert`, :func:`delete`) are **safe** when they
+keep the program's meaning — after the fix the program does what it did before, without the defect — and
+**unsafe** (``unsafe=True``) when they may change what it does: where the robot goes, its speed, when an output
+switches, what another program can read. ``--fix`` applies safe fixes, ``--unsafe-fixes`` the others too. A fix
+that guesses is unsafe. Every fix is listed with its argument in docs/policy.md, and
+``tests/rules/test_fix_safety.py`` applies each one and fails for a fix that is not listed.
+
 Documentation is the class docstring: a one-line summary, then markdown sections ``## What``, ``## Why``,
 ``## Example`` and ``## Fix``. ``rapidlint rule CODE`` prints it together with the examples.
 """
