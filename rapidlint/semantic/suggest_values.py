@@ -112,18 +112,24 @@ def value_suggestion(name: str, table: Any) -> str | None:
     what = "speed" if q.kind == "speed" else "zone"
     slower, faster = ("slower", "faster") if q.kind == "speed" else ("smaller", "larger")
     options = []
-    for own in _declared(table, q.kind, q.value):
+    declared = _declared(table, q.kind, q.value)
+    for own in declared:
         options.append(f"`{own}` (declared in this task, {format_num(q.value)} {unit})")
     if below is not None:
         options.append(f"`{below[1]}` ({_describe(below, unit)}, {slower})")
     if above is not None:
         options.append(f"`{above[1]}` ({_describe(above, unit)}, {faster})")
-    text = (f"`{name}` is not a predefined {what}data; by value ({format_num(q.value)} {unit}) the nearest are "
-            + " or ".join(options))
+    declaration = None
     if q.kind == "speed":
-        value = format_num(q.value)
         rest = ",".join(str(v) for v in _SPEED_REST)
-        text += f", or declare it: `CONST speeddata {name} := [{value},{rest}];`"
+        declaration = f"`CONST speeddata {name} := [{format_num(q.value)},{rest}];`"
+    head = f"`{name}` is not a predefined {what}data"
+    if below is None and not declared and declaration is not None:
+        # nothing slower exists: the declaration comes first, so that a faster speed is never the first choice
+        return f"{head}; declare it: {declaration}, or use " + " or ".join(options) + "."
+    text = f"{head}; by value ({format_num(q.value)} {unit}) the nearest are " + " or ".join(options)
+    if declaration is not None:
+        text += f", or declare it: {declaration}"
     return text + "."
 
 
