@@ -216,6 +216,10 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
                  if id(o) in index and root_of[id(o)] in allowed}
         if needs:
             placed[id(f)] = needs
+    users_of: dict[str, list[FileOutline]] = {}
+    for g in files:
+        for name in g.uses:
+            users_of.setdefault(name, []).append(g)
     changed = True
     while changed:  # used by a program's module (a main, or a module already placed): joins that program
         changed = False
@@ -225,8 +229,8 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
             allowed = {root_of[id(m)] for m in near[id(f)]}
             mine = placed.get(id(f), set())
             users = set(mine)
-            for g in files:
-                if g is f or g.uses.isdisjoint(f.declares):
+            for g in {id(g): g for name in f.declares for g in users_of.get(name, ())}.values():
+                if g is f:
                     continue
                 if id(g) in root_of:
                     users.add(root_of[id(g)])
@@ -257,7 +261,7 @@ def split_programs(plan: TaskPlan, files: list[FileOutline], entry: str) -> tupl
             shared.append(f)
     shared_paths = frozenset(f.path for f in shared)
     order = {id(f): i for i, f in enumerate(files)}
-    note = SplitNote(plan.root, mains, list(roots.values()), [t for t in ties], shared,
+    note = SplitNote(plan.root, mains, list(roots.values()), list(ties), shared,
                      [f for g in orphans.values() for f in g], joined_by_name)
     if len(roots) == 1 and not orphans:  # everything is one program: the task is what discovery found
         return [TaskShape(plan.name, tuple(f.path for f in files), entry, plan.discovery, root=str(plan.root))], note

@@ -168,21 +168,28 @@ class UnreadableFile(MetaRule):
 
 
 class IndependentPrograms(MetaRule):
-    """Several independent programs found together were checked as separate tasks.
+    """Modules defining the entry routine found together were grouped into programs by the names they share.
 
     ## What
     The files of one directory tree (or of one command line) define the entry routine (``main``) in more than one
-    module. Loading them into one task would fail, so rapidlint checks each such module as its own program.
-    A module without an entry routine joins the nearest program(s) on its branch of the directory tree (a
-    ``lib.mod`` next to two programs serves both); a module with no program nearby (another repository of a
-    collection) is checked with the other modules of its directory.
+    module. Those that use none of each other's names are independent programs, each checked as its own task;
+    those on one branch of the tree that use each other's names (a call of the other's routine, a read of its
+    data) are one program, checked as one task — where the second ``main`` is reported as the ambiguous global
+    the controller rejects at load (RL211). The finding names the uses that tie modules kept together. A module
+    without the entry routine joins the nearest program(s) on its branch of the tree, narrowed to those that use
+    its names or whose names it uses (a ``lib.mod`` next to two programs serves both when names decide nothing);
+    a module with no program nearby (another repository of a collection) is checked with the other modules of
+    its directory.
 
     ## Why
     Repositories often collect many examples side by side; checking them as one task would report every
-    duplicated name as a clash.
+    duplicated name as a clash. Splitting modules that form one program would hide its real load errors (two
+    ``main``, a LOCAL routine used from the other module, a PERS with two types) and add wrong "never called"
+    and "assumed external" findings.
 
     ## Example
-    ``examples/pick.mod`` and ``examples/weld.mod`` each with ``PROC main()``.
+    ``examples/pick.mod`` and ``examples/weld.mod`` each with ``PROC main()`` (split); ``MainModule.mod`` calling
+    ``Pick`` of ``Lib.mod``, both with ``PROC main()`` (one task).
 
     ## Fix
     Nothing, if that is how the files are meant. To group files differently, list the tasks in the
@@ -192,7 +199,7 @@ class IndependentPrograms(MetaRule):
     code = "RL006"
     name = "independent-programs"
     severity = Severity.info
-    summary = "Files were split into one task per module with an entry routine"
+    summary = "Modules with an entry routine split into independent programs, or kept together by shared names"
 
 
 class SkippedFile(MetaRule):
