@@ -12,7 +12,8 @@ class ToolMassNotPositive(Rule):
     The `tload` of a tooldata aggregate — `[robhold, tframe, [mass, cog, aom, ix, iy, iz]]` — has mass ≤ 0 kg.
     It is an **error** when a move of the task runs with that tool and nothing can change its value first (no
     assignment, no `GetDataVal`/`LoadId` or other routine writing it, no access by name); a **warning** when no
-    move of the task uses it (a leftover, or a tool another task moves with). A tooldata the program fills
+    move of the task uses it but it is a global PERS (another task may move with it); info for other unused
+    data (a `TASK PERS`, a VAR or CONST: only this task could use it). A tooldata the program fills
     before use — a buffer for `GetDataVal`, a `VAR` assigned from a message — is not reported: its initial value
     is a placeholder.
 
@@ -79,8 +80,11 @@ class ToolMassNotPositive(Rule):
                                 items[2].items[0].span, hint=hint,
                                 related=(("a move with this tool", move.span, move_file),))
             else:
+                # a global PERS is shared with the other tasks, which may move with it; anything else only this
+                # task could use, and none of its moves does
+                shared = decl is not None and decl.storage == "PERS" and decl.scope is None
                 yield Violation(f"{name} has load mass {format_num(mass)} kg (no move of this task uses it)",
-                                items[2].items[0].span, severity=Severity.warning,
+                                items[2].items[0].span, severity=Severity.warning if shared else Severity.info,
                                 hint=hint + "; if no task moves with it, delete it")
         for site in types.aggregates_of(ctx.file, "loaddata"):
             if id(site.node) in inside_tools or not site.node.items:
