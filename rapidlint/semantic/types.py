@@ -1260,9 +1260,7 @@ class _Checker:
             need = "a VAR or PERS data object"
         self.issue("arg-reference", arg.value.span,
                    f"parameter {p.name} of {sig.name} is {mode}: {bad}",
-                   hint=(f"{sig.name} looks at the data object itself through {p.name}, so it needs {need}; pass "
-                         "its name" if p.mode == "ref" else
-                         f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it"))
+                   hint=f"{sig.name} writes through {p.name}, so it needs {need}; declare one and pass it")
 
     def reference_kind(self, e: ast.Node) -> str | None:
         """``var``/``pers``/``inout``/``const``/``for``/``readonly`` for data references, ``expr`` for values,

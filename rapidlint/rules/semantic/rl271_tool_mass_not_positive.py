@@ -73,7 +73,8 @@ class ToolMassNotPositive(Rule):
             name = f"tooldata `{decl.name.text}`" if decl is not None else "this tooldata"
             moves = uses.moved_with(decl) if decl is not None else []
             hint = ("a tool's mass must be > 0 kg, or motion stops with event 41438 (Undefined load): enter the mass "
-                    "and centre of gravity, or run LoadIdentify")
+                    "and centre of gravity, e.g. `[1,[0,0,50],[1,0,0,0],0,0,0]` for 1 kg at 50 mm along the tool's "
+                    "z, or run `LoadIdentify`")
             if moves:
                 move_file, move = moves[0]
                 yield Violation(f"{name} has load mass {format_num(mass)} kg and {move.name.text} moves with it",
@@ -98,7 +99,7 @@ class ToolMassNotPositive(Rule):
             yield Violation(f"{name} has mass {format_num(mass)} kg", site.node.items[0].span,
                             severity=Severity.warning,
                             hint="a load used with GripLoad or \\TLoad needs mass > 0 kg (event 41438 "
-                                 "Undefined load); use load0 for no payload")
+                                 "Undefined load); use `load0` for no payload")
 
 
 def _no_payload(node) -> bool:
