@@ -373,21 +373,7 @@ class _Assign:
         return hit
 
     def _find_written_args(self, call: ast.Node) -> list[ast.Argument]:
-        site = self.types.call(call) if not isinstance(call, ast.LateCall) else None
-        args = [a for a in call.args if a.value is not None and a.kind != "conditional"]
-        if site is None or site.binding is None or not site.signature.trusted:
-            return args  # unknown callee: it may write any argument
-        out = []
-        for a, p, slot in zip(call.args, site.binding.params, site.binding.slots):
-            if a.value is None or a.kind == "conditional":
-                continue
-            if p is None:
-                out.append(a)
-                continue
-            params = slot.params if slot is not None else (p,)
-            if any(x.by_reference for x in params):
-                out.append(a)
-        return out
+        return written_arguments(self.types, call)
 
     # -- the walk ------------------------------------------------------------------------------------------
 
@@ -507,11 +493,35 @@ class _Assign:
                 self.read(e, assigned)
 
 
+def written_arguments(types: "TaskTypes", call: ast.Node, *, ref: bool = True) -> list[ast.Argument]:
+    """The arguments of a call (ProcCall, Call or LateCall) that the callee may write: those bound to VAR, INOUT or
+    PERS parameters, and every argument of a callee whose parameters are unknown or only partly known. With
+    ``ref`` False the catalog's REF parameters do not count: the built-ins that have them (Present, Dim, Type,
+    IRMQMessage) take the data object itself and never change it."""
+    site = types.call(call) if not isinstance(call, ast.LateCall) else None
+    args = [a for a in call.args if a.value is not None and a.kind != "conditional"]
+    if site is None or site.binding is None or not site.signature.trusted:
+        return args  # unknown callee: it may write any argument
+    out = []
+    for a, p, slot in zip(call.args, site.binding.params, site.binding.slots):
+        if a.value is None or a.kind == "conditional":
+            continue
+        if p is None:
+            out.append(a)
+            continue
+        params = slot.params if slot is not None else (p,)
+        if any(x.by_reference and (ref or x.mode != "ref") for x in params):
+            out.append(a)
+    return out
+
+
 # ----------------------------------------------------------------------------------------- optional parameters
 
 
-def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes") -> list[tuple[ast.NameRef, "Symbol"]]:
-    """Uses of optional (non-switch) parameters of ``r`` with no ``Present(p)`` test before them.
+def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes",
+                        skip: frozenset[int] | set[int] = frozenset()) -> list[tuple[ast.NameRef, "Symbol"]]:
+    """Uses of optional (non-switch) parameters of ``r`` with no ``Present(p)`` test before them; uses whose id is
+    in ``skip`` (already reported otherwise) are passed over.
 
     A use counts as tested when any ``Present(p)`` call comes earlier in the routine's text — the usual shapes
     (``IF Present(p) THEN … p …``, ``IF NOT Present(p) RETURN;``, a flag set from Present) all have it first.
@@ -560,7 +570,7 @@ def unguarded_optionals(r: ast.Routine, file: "ParsedFile", types: "TaskTypes") 
     seen: set[str] = set()
     for ref, sym in sorted(uses, key=lambda u: u[0].span.start):
         k = ref.name.key
-        if id(ref) in excluded or k in seen:
+        if id(ref) in excluded or k in seen or id(ref) in skip:
             continue
         guard = first_present.get(k)
         if guard is not None and guard < ref.span.start:
