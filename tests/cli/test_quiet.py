@@ -44,7 +44,7 @@ def test_severity_per_rule_and_min_severity_from_the_configuration(tmp_path):
     (tmp_path / "m.mod").write_text(WARN)
     code, out, _ = run("m.mod", "--output-format", "json", cwd=tmp_path)
     (unused,) = [d for d in json.loads(out)["diagnostics"] if d["code"] == "RL217"]
-    assert code == 0 and unused["severity"] == "warning"
+    assert code == 0 and unused["severity"] == "info"  # unused data never fails a program (docs/policy.md)
     (tmp_path / "rapidlint.toml").write_text('severity = { unused-data = "error" }\n')
     code, out, _ = run("m.mod", "--output-format", "concise", cwd=tmp_path)
     assert code == 1 and "RL217 [*] [error]" in out
@@ -55,8 +55,8 @@ def test_severity_per_rule_and_min_severity_from_the_configuration(tmp_path):
     (tmp_path / "rapidlint.toml").write_text('min-severity = "error"\n')
     code, out, _ = run("m.mod", cwd=tmp_path)
     assert code == 0 and out == "All checks passed! (1 below min-severity not shown.)\n"
-    code, out, _ = run("m.mod", "--min-severity", "warning", "--output-format", "concise", cwd=tmp_path)
-    assert "RL217 [*] [warning]" in out  # the command line wins
+    code, out, _ = run("m.mod", "--min-severity", "info", "--output-format", "concise", cwd=tmp_path)
+    assert "RL217 [*] [info]" in out  # the command line wins
 
 
 @pytest.mark.parametrize("toml, key", [('severity = { RL9 = "info" }', 'severity."RL9"'),
