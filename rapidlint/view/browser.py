@@ -91,8 +91,9 @@ class Page:
 class Browser:
     """A headless Chromium with its own empty profile, offline; open pages with :meth:`open`. A context manager."""
 
-    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE):
+    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE, extra_args: tuple[str, ...] = ()):
         self.size = size
+        self.extra_args = extra_args
         self._pw: Any = None
         self._context: Any = None
         self._tmp: Any = None
@@ -108,7 +109,7 @@ class Browser:
         self._pw = sync_playwright().start()
         try:
             self._context = self._pw.chromium.launch_persistent_context(
-                self._tmp.name, executable_path=find_browser(), headless=True, args=list(FLAGS),
+                self._tmp.name, executable_path=find_browser(), headless=True, args=[*FLAGS, *self.extra_args],
                 viewport={"width": self.size[0], "height": self.size[1]}, offline=True)
         except PlaywrightError as exc:
             self.__exit__()
@@ -127,12 +128,15 @@ class Browser:
                 self._tmp.cleanup()
                 self._tmp = None
 
-    def open(self, html_path: str | Path, size: tuple[int, int] | None = None) -> Page:
-        """A new tab with the page file, once it has drawn its first frame (close it with ``page.page.close()``)."""
+    def open(self, html_path: str | Path, size: tuple[int, int] | None = None, *, check: bool = True) -> Page:
+        """A new tab with the page file, once it has drawn its first frame (close it with ``page.page.close()``).
+        ``check=False``: return the page even when it reports an error (tests of the failure)."""
         page = Page(self._context.new_page())
         if size is not None:
             page.page.set_viewport_size({"width": size[0], "height": size[1]})
         page.page.goto(Path(html_path).resolve().as_uri())
+        if not check:
+            return page
         try:
             page.wait_ready()
         except BrowserError:

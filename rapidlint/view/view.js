@@ -19,6 +19,13 @@
     renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
   } catch (err) {
     $("no-webgl").hidden = false;
+    view.webgl = false;
+    for (const f of DATA.findings) {  // without a scene the list still says what the run found
+      const li = document.createElement("li");
+      li.className = "finding " + f.severity;
+      li.textContent = `${f.code} line ${f.line}: ${f.message}`;
+      $("findings").appendChild(li);
+    }
     view.errors.push("WebGL: " + err.message);
     return;
   }

@@ -10,6 +10,8 @@ import struct
 
 import pytest
 
+from tests.view.conftest import need_browser
+
 
 
 def test_no_console_errors_and_the_canvas_draws(green_page):
@@ -116,3 +118,17 @@ def test_png_at_a_statement_and_a_time(browser, green_page_file, green_data, tmp
     assert state["statement"]["line"] == 31
     state = render_png(green_page_file, tmp_path / "b.png", green_data, at="12.5", size=(600, 400), browser=browser)
     assert state["t"] == pytest.approx(12.5)
+
+
+def test_without_webgl_the_page_says_so_and_lists_the_findings(green_page_file, green_data):
+    need_browser()
+    from rapidlint.view.browser import Browser, BrowserError
+
+    with Browser(extra_args=("--disable-3d-apis",)) as nogl:
+        page = nogl.open(green_page_file, check=False)
+        page.page.wait_for_function("window.rapidlintView && window.rapidlintView.errors.length > 0")
+        assert page.page.locator("#no-webgl").is_visible()
+        items = page.page.locator("#findings li").all_inner_texts()
+        assert [t.split()[0] for t in items] == [f["code"] for f in green_data["findings"]]
+        with pytest.raises(BrowserError, match="WebGL"):
+            page.wait_ready()
