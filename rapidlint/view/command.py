@@ -35,6 +35,12 @@ def run(args: argparse.Namespace) -> int:
     if args.at and not args.png:
         raise UsageError("--at chooses the moment of the --png picture: give --png FILE.png too")
     size = _size(args.size)
+    if args.png:  # before the simulation: say at once that the picture cannot be made here
+        from rapidlint.view.browser import BrowserError, missing
+
+        why = missing()
+        if why:
+            raise BrowserError(f"--png: {why}")
     if args.config and not Path(args.config).is_file():
         raise UsageError(f"{args.config}: configuration file not found (--config)")
     t0 = time.perf_counter()

@@ -46,3 +46,11 @@ def test_check_does_not_import_the_view():
             "print(sorted(m for m in sys.modules if m.startswith('rapidlint.view') or m.startswith('playwright')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False).stdout
     assert out.strip().splitlines()[-1] == "[]"
+
+
+def test_png_without_a_browser_says_what_to_install(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("RAPIDLINT_CHROMIUM", str(tmp_path / "no-such-chromium"))
+    assert main(["view", "--cell", str(CELL), str(GREEN), "--png", str(tmp_path / "x.png")]) == 2
+    err = capsys.readouterr().err
+    assert "--png: no Chromium found: install Debian's 'chromium' package" in err
+    assert not (tmp_path / "x.png").exists()
