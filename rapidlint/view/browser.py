@@ -14,6 +14,7 @@ import os
 import re
 import shutil
 import tempfile
+import threading
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator
@@ -88,6 +89,26 @@ class Page:
             raise BrowserError("the page failed in the browser: " + "; ".join(errors))
 
 
+_THREAD = threading.local()
+
+
+def _driver_start(sync_playwright: Any) -> Any:
+    """Playwright's driver for this thread, started on first use: its sync API runs one event loop per thread, so
+    several browsers open at once in one thread (the tests: a page, and Chromium without WebGL) share it."""
+    if getattr(_THREAD, "users", 0) == 0:
+        _THREAD.driver = sync_playwright().start()
+        _THREAD.users = 0
+    _THREAD.users += 1
+    return _THREAD.driver
+
+
+def _driver_stop() -> None:
+    _THREAD.users -= 1
+    if _THREAD.users == 0:
+        driver, _THREAD.driver = _THREAD.driver, None
+        driver.stop()
+
+
 class Browser:
     """A headless Chromium with its own empty profile, offline; open pages with :meth:`open`. A context manager."""
 
@@ -106,7 +127,7 @@ class Browser:
         from playwright.sync_api import sync_playwright
 
         self._tmp = tempfile.TemporaryDirectory(prefix="rapidlint-chromium-")
-        self._pw = sync_playwright().start()
+        self._pw = _driver_start(sync_playwright)
         try:
             self._context = self._pw.chromium.launch_persistent_context(
                 self._tmp.name, executable_path=find_browser(), headless=True, args=[*FLAGS, *self.extra_args],
@@ -121,7 +142,7 @@ class Browser:
             if self._context is not None:
                 self._context.close()
             if self._pw is not None:
-                self._pw.stop()
+                _driver_stop()
         finally:
             self._context = self._pw = None
             if self._tmp is not None:
