@@ -287,9 +287,11 @@ def load_config(path: str | Path) -> Config:
     """
     import tomllib
 
+    from rapidlint import safe_read
+
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = safe_read.read_text(p)
     except FileNotFoundError:
         raise ConfigError("configuration file not found", path=str(p)) from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -411,8 +413,10 @@ def find_config_file(directory: Path) -> Path | None:
 
 
 def _has_rapidlint_table(path: Path) -> bool:
+    from rapidlint import safe_read
+
     try:
-        text = path.read_text(encoding="utf-8", errors="replace")
+        text = safe_read.read_text(path, errors="replace")
     except OSError:
         return False
     return re.search(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", text, re.MULTILINE) is not None

@@ -107,9 +107,11 @@ class SourceFile:
 
     @classmethod
     def read(cls, path: str | Path) -> "SourceFile":
+        from rapidlint import safe_read
+
         p = Path(path)
         try:
-            raw = p.read_bytes()
+            raw = safe_read.read_bytes(p)
         except IsADirectoryError:
             raise SourceError(f"{p}: is a directory, not a RAPID file") from None
         except FileNotFoundError:

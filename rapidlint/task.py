@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Literal, Mapping
 
+from rapidlint import safe_read
 from rapidlint.context import ParsedFile
 from rapidlint.diagnostics import Location
 from rapidlint.source import PROGRAM_SUFFIXES, RAPID_SUFFIXES
@@ -324,7 +325,7 @@ def read_program_file(path: Path) -> list[tuple[str, int]]:
     import xml.etree.ElementTree as ET
 
     try:
-        raw = path.read_bytes()
+        raw = safe_read.read_bytes(path)
     except OSError as exc:
         raise ProgramFileError(f"cannot read program file: {exc.strerror or exc}") from None
     try:
@@ -546,7 +547,7 @@ def _backup_robotware(backup_root: Path) -> str | None:
         info = backup_root / name
         if info.is_file():
             try:
-                text = info.read_text(encoding="latin-1")
+                text = safe_read.read_text(info, encoding="latin-1")
             except OSError:
                 return None
             m = re.search(r"(RobotWare|RobotControl)\s+Version\s*:\s*(\d+)", text, re.IGNORECASE)

@@ -10,6 +10,8 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from rapidlint import safe_read
+
 from . import robot_models
 from .errors import CellError
 from .messages import describe, describe_type_alternatives
@@ -29,7 +31,7 @@ def load_cell(path: str | Path, *, check_robot: bool = True) -> Cell:
     shown = str(path)
     file = Path(path)
     try:
-        raw = file.read_bytes()
+        raw = safe_read.read_bytes(file)
     except OSError as exc:
         raise CellError(f"cannot read cell file: {exc.strerror or exc}", path=shown) from None
     try:

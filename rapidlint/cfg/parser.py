@@ -59,7 +59,9 @@ def parse_cfg(text: str, path: str | Path | None = None) -> CfgFile:
 def load_cfg(path: str | Path) -> CfgFile:
     """Read and parse a configuration file. Unreadable files raise :class:`CfgError`."""
     try:
-        data = Path(path).read_bytes()
+        from rapidlint import safe_read
+
+        data = safe_read.read_bytes(Path(path))
     except OSError as exc:
         raise CfgError(f"cannot read configuration file: {exc.strerror or exc}", path=str(path)) from None
     return parse_cfg(_decode(data), path)

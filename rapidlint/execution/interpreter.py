@@ -77,6 +77,13 @@ DEFAULT_TIME_BUDGET_S = 3600.0
 DEFAULT_MAX_DEPTH = 100
 #: Statements in a row without simulated time passing (no move, no wait) after which the run counts as a busy loop.
 DEFAULT_BUSY_STEPS = 50_000
+#: The most values (numbers, bools, strings: a num is one, a robtarget 17) one array may hold in the simulation.
+#: A RobotWare task's program memory holds a few MB of data, so a real program stays far below (the corpus's
+#: largest array has 2 000 values); a larger declaration ends the run as ``too-large`` instead of allocating it.
+MAX_ARRAY_VALUES = 1_000_000
+#: Array values created or copied (a declaration's default, an assignment, an IN argument) per statement of the
+#: step budget: copying a 1 000 000-value array costs as much as 10 000 statements, so loops of copies end too.
+VALUES_PER_STEP = 100
 
 #: Instruction categories of the catalog whose instructions are simulated as no-ops with one note each.
 NO_OP_CATEGORIES = frozenset({"file", "socket", "rawbytes", "comm", "sensor"})
@@ -435,6 +442,7 @@ class Interpreter:
         dims = None
         if p.dims and isinstance(value, Array):
             dims = value.dims
+        self.charge(value)
         coerced = self.types.coerce(value, p.type.text, dims) if not isinstance(value, Opaque) else value
         return Var(p.name.text, p.type.text.lower(), "IN", copy_value(coerced) if coerced is value else coerced)
 
@@ -586,6 +594,7 @@ class Interpreter:
                 value = self.types.coerce(value, old.rtype.name)
             elif isinstance(old, Array):
                 value = self.types.coerce(value, old.elem_type, old.dims)
+        self.charge(value)
         slot.set(copy_value(value))
 
     def _slot_type(self, target: ast.Expr, frame: Frame) -> str | None:
@@ -682,7 +691,11 @@ class Interpreter:
             # The manual's test: the counter lies between the start and end values (either order), inclusive.
             while lo <= i <= hi:
                 var.value = i
+                self.steps += 1  # each iteration counts, so an empty FOR to 1E9 still ends
                 self.exec_block(st.body, frame)
+                if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
+                    self._current = (st, frame)
+                    self._out_of_steps()
                 i = var.value + step
         finally:
             if saved is None:
@@ -789,7 +802,7 @@ class Interpreter:
         return var
 
     def _init_var(self, var: Var, decl: ast.DataDecl, frame: Frame) -> None:
-        dims = tuple(int(self.as_num(self.eval(d, frame), d)) for d in decl.dims)
+        dims = self._dims(decl, frame)
         var.dims = dims
         try:
             if decl.init is None:
@@ -1167,7 +1180,34 @@ class Interpreter:
     # -------------------------------------------------------------------------------------------- helpers
 
     def copy(self, v: Any) -> Any:
+        self.charge(v)
         return copy_value(v)
+
+    def charge(self, v: Any) -> None:
+        """Count copying ``v`` in the step budget (:data:`VALUES_PER_STEP`); only arrays cost anything."""
+        if type(v) is Array and len(v.items) >= VALUES_PER_STEP:
+            self.steps += len(v.items) * _leaves(v.items[0]) // VALUES_PER_STEP
+            if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
+                self._out_of_steps()
+
+    def _dims(self, decl: ast.DataDecl, frame: Frame) -> tuple[int, ...]:
+        """The declared array shape; one the simulation cannot hold ends the run as ``too-large``."""
+        sizes = [self.as_num(self.eval(d, frame), d) for d in decl.dims]
+        if not sizes:
+            return ()
+        shown = f"{decl.name.text}{{{', '.join(builtin_functions.format_num(s) for s in sizes)}}}"
+        count = 1.0
+        for s in sizes:
+            if not math.isfinite(s) or s < 1 or s != int(s):
+                raise RapidError("ERR_OUTOFBND", f"{shown}: an array size must be a whole number from 1 up")
+            count *= s
+        per = _leaves(self.types.default(decl.type.text)) if count <= MAX_ARRAY_VALUES else 1
+        if count * per > MAX_ARRAY_VALUES:
+            raise BudgetExceeded(Termination.too_large,
+                                 f"{shown} would hold {_count_text(count * per)} values; the simulation holds "
+                                 f"arrays of at most {MAX_ARRAY_VALUES} values")
+        self.steps += int(count * per) // VALUES_PER_STEP  # creating the elements is work like copying them
+        return tuple(int(s) for s in sizes)
 
     def make_pos(self, p) -> Record:
         return Record(self.types.record_type("pos"), [float(p[0]), float(p[1]), float(p[2])])
@@ -1187,17 +1227,38 @@ class Interpreter:
             raise RapidError("ERR_ARGVALERR", f"{what}: a zero quaternion")
         return tuple(c / n for c in q)
 
-    def value_text(self, v: Any) -> str:
+    def value_text(self, v: Any, limit: int = 1000) -> str:
+        """RAPID's text of a value (ValToStr, TPWrite), cut after ``limit`` characters: a RAPID string holds 80,
+        and an array of a million elements must not become a string of megabytes."""
+        out: list[str] = []
+        size = 0
+        for piece in self._text_pieces(v):
+            out.append(piece)
+            size += len(piece)
+            if size >= limit:
+                break
+        self.steps += len(out) // 10  # formatting is work: a loop of ValToStr on a big array ends like a busy loop
+        return "".join(out)[:limit]
+
+    def _text_pieces(self, v: Any):
+        if isinstance(v, (Record, Array)):
+            items = v.values if isinstance(v, Record) else v.items
+            yield "["
+            for i, x in enumerate(items):
+                if i:
+                    yield ","
+                yield from self._text_pieces(x)
+            yield "]"
+        else:
+            yield self._atom_text(v)
+
+    def _atom_text(self, v: Any) -> str:
         if isinstance(v, bool):
             return "TRUE" if v else "FALSE"
         if isinstance(v, float):
             return builtin_functions.format_num(v)
         if isinstance(v, str):
             return '"' + v + '"'
-        if isinstance(v, Record):
-            return "[" + ",".join(self.value_text(x) for x in v.values) + "]"
-        if isinstance(v, Array):
-            return "[" + ",".join(self.value_text(x) for x in v.items) + "]"
         if isinstance(v, Signal):
             return v.name
         return ""
@@ -1210,6 +1271,19 @@ class Interpreter:
         if st.get("running"):
             total += self.now - st.get("since", self.now)
         return total
+
+
+def _count_text(n: float) -> str:
+    return f"{n:.0f}" if n < 1e15 else f"about {n:.1e}"
+
+
+def _leaves(v: Any) -> int:
+    """How many atomic values (numbers, bools, strings …) ``v`` holds: a num 1, a pos 3, a robtarget 17."""
+    if type(v) is Record:
+        return sum(_leaves(x) for x in v.values)
+    if type(v) is Array:
+        return len(v.items) * _leaves(v.items[0]) if v.items else 0
+    return 1
 
 
 def _label_index(stmts: list[ast.Stmt], label: str) -> int | None:

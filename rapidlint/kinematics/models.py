@@ -191,9 +191,13 @@ def _format_loc(loc: tuple[int | str, ...]) -> str:
 
 def load_model_file(path: str | Path) -> RobotModel:
     """Read and validate one model file; errors name the file and the offending key or line."""
+    from rapidlint import safe_read
+
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = safe_read.read_text(p)
+    except UnicodeDecodeError:
+        raise RobotModelFileError(f"{p}: a robot model file must be UTF-8 text") from None
     except OSError as exc:
         raise RobotModelFileError(f"{p}: cannot read robot model file: {exc.strerror or exc}") from None
     try:
@@ -222,12 +226,15 @@ def load_model_file(path: str | Path) -> RobotModel:
 @lru_cache(maxsize=1)
 def _builtin_models() -> dict[str, RobotModel]:
     """All models in ``robots/``, by id; checks ids and lookup names are unique."""
+    from rapidlint import safe_read
+
     models: dict[str, RobotModel] = {}
     owners: dict[str, str] = {}
     for path in sorted(ROBOTS_DIR.iterdir()):
         if path.suffix.lower() not in MODEL_SUFFIXES:
             continue
-        model = load_model_file(path)
+        with safe_read.unconfined():  # rapidlint's own data, wherever the server root is
+            model = load_model_file(path)
         if model.id != path.stem:
             raise RobotModelFileError(f"{path}: id {model.id!r} must equal the file name {path.stem!r}")
         for key in model.lookup_keys():
@@ -249,7 +256,8 @@ def list_robots() -> list[RobotModel]:
 
 
 def _looks_like_path(s: str) -> bool:
-    return s.lower().endswith(MODEL_SUFFIXES) or "\\" in s or (("/" in s) and Path(s).exists())
+    # Decided on the name alone: asking the filesystem would tell whoever wrote the cell which paths exist.
+    return s.lower().endswith(MODEL_SUFFIXES) or "\\" in s or "/" in s
 
 
 _file_cache: dict[Path, RobotModel] = {}
@@ -263,6 +271,10 @@ def load_robot(name_or_path: str | Path | RobotModel) -> RobotModel:
     """
     if isinstance(name_or_path, RobotModel):
         return name_or_path
+    if not isinstance(name_or_path, Path):  # a library name first: ABB's names contain '/' ("IRB 1200-5/0.9")
+        model_id = _lookup_table().get(normalize_robot_name(str(name_or_path)))
+        if model_id is not None:
+            return _builtin_models()[model_id]
     if isinstance(name_or_path, Path) or _looks_like_path(str(name_or_path)):
         p = Path(name_or_path).resolve()
         if p not in _file_cache:

@@ -182,7 +182,9 @@ def load_spec(path: str | Path) -> TaskSpec:
     p = Path(path)
     shown = str(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        from rapidlint import safe_read
+
+        text = safe_read.read_text(p)
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"cannot read the task specification: {exc}", path=shown) from None
     return parse_spec(text, shown, fmt="toml" if p.suffix.lower() == ".toml" else "yaml")

@@ -107,6 +107,28 @@ MOTION_LOOP = (f"MODULE m\n  CONST robtarget pA := [[900,0,800],[0,0,1,0],[0,0,0
                "      MoveL pA, v1000, z10, tool0;\n      MoveL pB, v1000, z10, tool0;\n    ENDWHILE\n  ENDPROC\n"
                "ENDMODULE\n")
 WAIT_FOREVER = "MODULE m\n  VAR bool b;\n  PROC main()\n    WaitUntil b;\n  ENDPROC\nENDMODULE\n"
+EMPTY_FOR = "MODULE m\n  PROC main()\n    FOR i FROM 1 TO 1E9 DO\n    ENDFOR\n  ENDPROC\nENDMODULE\n"
+
+
+def huge_array(decl: str) -> str:
+    """A declaration the simulation must refuse (issue #14: 21 s / 835 MB for a{100000000})."""
+    return f"MODULE m\n  {decl};\n  PROC main()\n    a{{1}} := a{{1}};\n  ENDPROC\nENDMODULE\n"
+
+
+def huge_pers(n: int) -> str:
+    return "MODULE m\n  PERS num a{1E9};\n  PROC main()\n    a{2} := 0;\n  ENDPROC\nENDMODULE\n"
+
+
+def array_work(kind: str, n: int) -> str:
+    """A loop doing array work on an ``n``-element array that never moves the robot: copies, IN arguments,
+    routine-local arrays, ValToStr, recursion with a local array (issue #14: each unbounded before)."""
+    loop = {"copy": "b := a;", "argument": "r a;", "local": "q;", "valtostr": "s := ValToStr(a);"}
+    data = f"  VAR num a{{{n}}};\n  VAR num b{{{n}}};\n  VAR string s;\n"
+    routines = (f"  PROC r(num x{{*}})\n    reg1 := x{{1}};\n  ENDPROC\n"
+                f"  PROC q()\n    VAR num c{{{n}}};\n    c{{1}} := 1;\n  ENDPROC\n"
+                f"  PROC down(num k)\n    VAR num c{{{n}}};\n    down k + 1;\n  ENDPROC\n")
+    body = "    down 1;\n" if kind == "recursion" else f"    WHILE TRUE DO\n      {loop[kind]}\n    ENDWHILE\n"
+    return f"MODULE m\n{data}  PROC main()\n{body}  ENDPROC\n{routines}ENDMODULE\n"
 
 
 @dataclass(frozen=True)
@@ -153,4 +175,24 @@ EXEC_CASES: tuple[LimitCase, ...] = (
     LimitCase("WaitUntil that never holds", lambda n: WAIT_FOREVER, 1, 1, "", ("RL397",), needs_cell=True),
     LimitCase("endless motion cycle", lambda n: MOTION_LOOP, 1, 1, "", ("RL392",), needs_cell=True,
               note="runs to the 3600 s simulated-time budget"),
+    # issue #14: work on data counts in the step budget, arrays past the simulation's size are refused
+    LimitCase("empty FOR 1 TO 1E9", lambda n: EMPTY_FOR, 1, 1, "", ("RL391",), needs_cell=True),
+    LimitCase("VAR num a{100000000}", lambda n: huge_array("VAR num a{100000000}"), 1, 1, "", ("RL399",),
+              needs_cell=True),
+    LimitCase("VAR num a{10000,10000,100}", lambda n: huge_array("VAR num a{10000,10000,100}"), 1, 1, "",
+              ("RL399",), needs_cell=True),
+    LimitCase("VAR num a{1E308}", lambda n: huge_array("VAR num a{1E308}"), 1, 1, "", ("RL399",), needs_cell=True),
+    LimitCase("VAR robtarget a{5000000}", lambda n: huge_array("VAR robtarget a{5000000}"), 1, 1, "", ("RL399",),
+              needs_cell=True),
+    LimitCase("PERS num a{1E9}, a{2} := 0", huge_pers, 1, 1, "", ("RL399",), needs_cell=True),
+    LimitCase("b := a in a loop", lambda n: array_work("copy", n), 100_000, 1_000_000, "elements", ("RL391",),
+              needs_cell=True),
+    LimitCase("array IN argument in a loop", lambda n: array_work("argument", n), 100_000, 1_000_000, "elements",
+              ("RL391",), needs_cell=True),
+    LimitCase("routine-local array, called in a loop", lambda n: array_work("local", n), 100_000, 1_000_000,
+              "elements", ("RL391",), needs_cell=True),
+    LimitCase("ValToStr of an array in a loop", lambda n: array_work("valtostr", n), 100_000, 1_000_000,
+              "elements", ("RL391",), needs_cell=True),
+    LimitCase("recursion with a local array", lambda n: array_work("recursion", n), 100_000, 1_000_000,
+              "elements", ("RL391",), needs_cell=True),
 )

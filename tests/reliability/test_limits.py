@@ -81,7 +81,7 @@ def cell():
 
 @pytest.mark.parametrize("case", _params([c for c in EXEC_CASES if c.name != "endless motion cycle"]))
 def test_interpreter_limits(cell, case: LimitCase) -> None:
-    report = Linter(no_plugins=True, inputs={"cell": cell}).lint_source(case.build(1), "limit.mod")
+    report = Linter(no_plugins=True, inputs={"cell": cell}).lint_source(case.build(case.ci_size), "limit.mod")
     _check(report, case)
 
 

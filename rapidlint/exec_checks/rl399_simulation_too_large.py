@@ -1,0 +1,47 @@
+from rapidlint.diagnostics import Severity
+from rapidlint.exec_checks.rl39_support import SimulationRule, call_sites, seed_module
+from rapidlint.rules.base import Violation
+
+
+class SimulationTooLarge(SimulationRule):
+    """The simulation stopped at an array declaration larger than it holds.
+
+    ## What
+    The offline interpreter holds an array of at most 1 000 000 values (a num counts one, a robtarget 17). A
+    declaration beyond that (``VAR num a{100000000};``, ``PERS num x{1E9};``) ends the run at that declaration
+    instead of allocating gigabytes; the execution checks cover the run up to there.
+
+    ## Why
+    A RobotWare task's program memory holds a few megabytes of data, so the controller cannot load such an array
+    either; and a simulation that tried would exhaust the machine it runs on (a CI runner, an editor's server).
+
+    ## Example
+    ```rapid
+    VAR num samples{100000000};
+    ```
+
+    ## Fix
+    Declare the array as large as the program needs (real programs stay below a few thousand values), or keep
+    bulk data in a file the program reads in parts.
+    """
+
+    code = "RL399"
+    name = "simulation-too-large"
+    severity = Severity.warning
+    summary = "Simulation stopped: an array larger than it holds (1 000 000 values)"
+    examples_pass = (seed_module("    buf{1} := 1;\n", "  VAR num buf{1000};\n"),)
+    examples_fail = (seed_module("    buf{1} := 1;\n", "  VAR num buf{100000000};\n"),)
+
+    def check(self, ctx):
+        from rapidlint.execution.trace import Termination  # here, not at the top: registering stays light
+
+        trace = self.trace(ctx)
+        if trace.termination is not Termination.too_large:
+            return
+        src = trace.termination_source
+        yield Violation(
+            f"the simulation stopped here: {trace.termination_message}; the execution checks cover the run up to "
+            f"this point ({len(trace.segments)} moves)",
+            src.span if src is not None else None, related=call_sites(src) if src is not None else (),
+            hint="declare the array as large as the program needs; the controller's program memory is a few MB",
+        )
