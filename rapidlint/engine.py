@@ -33,6 +33,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
+from rapidlint import call_budget
 from rapidlint.config import Config, ConfigResolver, Overrides
 from rapidlint.context import AnalysisFailed, ParsedFile, RuleContext, TaskContext
 from rapidlint.diagnostics import JSON_FORMAT_VERSION, Diagnostic, Edit, Fix, Location, Related, Severity, Tier
@@ -46,6 +47,8 @@ from rapidlint.task import (Discovered, Discoverer, FileNote, FileOutline, Split
                             foreign_reason, split_programs)
 
 FAIL_ON_CHOICES = ("error", "warning", "info", "hint", "never")
+#: Wall-clock limit of one third-party rule on one file or task: a rule that hangs becomes RL001 naming its plugin.
+PLUGIN_RULE_TIME_LIMIT_S = float(os.environ.get("RAPIDLINT_PLUGIN_TIME_LIMIT", "60") or 60)
 
 # How the user provides each core input (for the RL002 message).
 INPUT_HINTS = {
@@ -562,9 +565,25 @@ class _Run:
         return inputs
 
     def _check(self, rule_cls: type[Rule], ctx: RuleContext, task: Task) -> None:
+        call_budget.poll()
+        plugin = self.registry.plugin_of(rule_cls)
+        third_party = not self.host._info(plugin).core
         try:
-            violations = list(ctx.rule.check(ctx) or ())
+            # A third-party rule runs under a time limit (the core's own rules are bounded by design), and its
+            # SystemExit is its failure, not the run's exit status.
+            with call_budget.time_limit(PLUGIN_RULE_TIME_LIMIT_S if third_party else 0):
+                violations = list(ctx.rule.check(ctx) or ())
             diagnostics = [self._to_diagnostic(rule_cls, v, ctx) for v in violations]
+        except (SystemExit, call_budget.TimeLimitExceeded) as exc:
+            if not third_party and not isinstance(exc, SystemExit):
+                raise
+            where = ctx.file.path if ctx.file is not None else f"task {task.name}"
+            what = (f"did not finish within {PLUGIN_RULE_TIME_LIMIT_S:g} s" if isinstance(exc, call_budget.TimeLimitExceeded)
+                    else f"raised SystemExit({exc.code!r})")
+            self._internal_error((ctx.file or task.files[0]).location(None),
+                                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) {what} on {where}; "
+                                 "it was stopped and the run went on")
+            return
         except AnalysisFailed as failed:
             key = (id(task), failed.label)
             entry = self.failed_analyses.setdefault(key, (failed, [], task))
@@ -575,7 +594,6 @@ class _Run:
             raise
         except Exception as exc:  # noqa: BLE001 - one rule's bug must not stop the others
             where = ctx.file.path if ctx.file is not None else f"task {task.name}"
-            plugin = self.registry.plugin_of(rule_cls)
             self._internal_error(
                 (ctx.file or task.files[0]).location(None),
                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) crashed on {where}: "

@@ -117,3 +117,72 @@ def test_third_party_plugins_can_be_turned_off(monkeypatch) -> None:
     host = PluginHost()
     assert all(info.core for info in host.infos.values())
     assert {"rapidlint.structural", "rapidlint.semantic"} <= set(host.infos)
+
+
+# ------------------------------------------------------------------------- issue #14: SystemExit and hangs
+
+
+class ExitingRule(Rule):
+    """Calls sys.exit(0) — before the fix the whole run exited 0 with no output (CI passed)."""
+
+    code = "ZZ105"
+    name = "exiting-rule"
+    tier = Tier.structural
+    severity = Severity.warning
+    summary = "Exits the process"
+    examples_fail = ("MODULE m\nENDMODULE\n",)
+
+    def check(self, ctx) -> Iterable[Violation]:
+        raise SystemExit(0)
+
+
+class HangingRule(Rule):
+    """Never returns — before the fix the run hung with nothing naming the plugin."""
+
+    code = "ZZ106"
+    name = "hanging-rule"
+    tier = Tier.structural
+    severity = Severity.warning
+    summary = "Loops forever"
+    examples_fail = ("MODULE m\nENDMODULE\n",)
+
+    def check(self, ctx) -> Iterable[Violation]:
+        import time
+
+        while True:
+            time.sleep(0.05)
+
+
+class ExitingPlugin:
+    @hookimpl
+    def rapidlint_register_rules(self):
+        return [ExitingRule, HangingRule]
+
+
+@pytest.mark.parametrize("in_thread", [False, True], ids=["main-thread", "worker-thread"])
+def test_a_rule_that_exits_or_hangs_is_rl001_naming_the_plugin(monkeypatch, in_thread) -> None:
+    import threading
+
+    from rapidlint import engine
+
+    monkeypatch.setattr(engine, "PLUGIN_RULE_TIME_LIMIT_S", 0.5)
+    host = PluginHost(third_party=False)
+    assert host.register(ExitingPlugin(), "exiting-plugin")
+    box = {}
+
+    def run():
+        box["report"] = Linter(host=host, config=Config(extend_select=["ZZ105", "ZZ106"])).lint_source(PROGRAM, "prog.mod")
+
+    if in_thread:  # as in the MCP server's worker threads (no SIGALRM there)
+        t = threading.Thread(target=run)
+        t.start()
+        t.join(30)
+        assert not t.is_alive()
+    else:
+        run()
+    report = box["report"]
+    internal = [d.message for d in report.diagnostics if d.code == "RL001"]
+    assert any("ZZ105" in m and "exiting-plugin" in m and "SystemExit" in m for m in internal), internal
+    assert any("ZZ106" in m and "exiting-plugin" in m and "did not finish" in m for m in internal), internal
+    assert "RL104" in {d.code for d in report.diagnostics}  # the core's rules still ran
+    assert report.exit_code() == 2
