@@ -99,6 +99,7 @@ class Config(BaseModel):
     _prefix: str = PrivateAttr(default="")
     _text: str = PrivateAttr(default="")
     _bound: "BoundConfig | None" = PrivateAttr(default=None)
+    _from_command_line: frozenset[str] = PrivateAttr(default=frozenset())  # keys an Overrides set
 
     @field_validator("robotware", mode="before")
     @classmethod
@@ -182,8 +183,14 @@ class Config(BaseModel):
                 update[key] = str(value) if key in ("io", "cell", "spec") else value
         new = self.model_copy(update=update)
         new._path, new._root, new._prefix, new._text = self._path, self._root, self._prefix, self._text
+        new._from_command_line = self._from_command_line | frozenset(update)
         new._bound = None
         return new
+
+    def named_by_file(self, key: str) -> bool:
+        """True when ``key`` (``cell``, ``io``, ``spec``) comes from the configuration file, not the command line:
+        then the file it names must lie in the project tree (:func:`rapidlint.task.config_tree`)."""
+        return key not in self._from_command_line and bool(self._path) and not self._path.startswith("<")
 
     # ------------------------------------------------------------------------------------------------ errors
 

@@ -31,11 +31,13 @@ import os
 import re
 import sys
 import threading
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any, Literal, Sequence
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from rapidlint import safe_read
 from rapidlint.diagnostics import Diagnostic, Tier
 
 SERVER_NAME = "rapidlint"
@@ -178,6 +180,7 @@ class RapidlintTools:
         # Build the shared tables once, before tool calls run in worker threads.
         self.host.registry  # noqa: B018
         self.host.config_models  # noqa: B018
+        _SESSIONS.install(self.host)
 
     # ------------------------------------------------------------------------------------------ the tools
 
@@ -293,6 +296,13 @@ class RapidlintTools:
         if (source is None) == (path is None):
             raise ToolInputError("give exactly one of 'source' (the program text) and 'path' (a file or directory "
                                  "inside the server root)")
+        with safe_read.confined(self.root):
+            return self._lint_confined(source, path, cell, spec, config, file_name, capture)
+
+    def _lint_confined(self, source: str | None, path: str | None, cell: str | None, spec: str | None,
+                       config: str | None, file_name: str | None, capture: dict[str, Any] | None) -> Any:
+        from rapidlint.engine import Linter
+
         target = self._inside(path, "path") if path is not None else None
         if target is not None:
             if not target.exists():
@@ -321,8 +331,9 @@ class RapidlintTools:
                 raise ToolInputError(f"file_name {file_name!r} must be a plain file name like main.mod")
         box: dict[str, Any] = {}
         try:
-            # One run at a time, with the working directory at the root: reported paths are relative to it.
-            with _RUN_LOCK, _SessionProbe(self.host, box), _cwd(self.root):
+            # Runs may overlap (each tool call has its worker thread); all of them run with the working directory
+            # at the root, so that reported paths are relative to it.
+            with _SESSIONS.collect(box), _CWD.at(self.root):
                 if target is not None:
                     report = linter.lint_paths([target.relative_to(self.root).as_posix() or "."])
                 else:
@@ -338,18 +349,14 @@ class RapidlintTools:
     # ---------------------------------------------------------------------------------------------- inputs
 
     def _inside(self, value: str, what: str) -> Path:
+        """``value`` resolved under the root; the error never says whether an outside path exists."""
         if not value or not str(value).strip():
             raise ToolInputError(f"{what}: empty path")
-        raw = Path(str(value).strip()).expanduser()
-        candidate = raw if raw.is_absolute() else self.root / raw
+        shown = str(value).strip()
         try:
-            resolved = candidate.resolve()
-        except (OSError, RuntimeError) as exc:
-            raise ToolInputError(f"{what} {value!r}: cannot be resolved ({exc})") from None
-        if resolved != self.root and self.root not in resolved.parents:
-            raise ToolInputError(f"{what} {value!r} is outside the server root; only files under the root "
-                                 "directory can be read")
-        return resolved
+            return safe_read.check(shown, what, base=self.root, extra=((self.root, "the server root"),))
+        except safe_read.UnsafePath as exc:
+            raise ToolInputError(_short(exc.message)) from None
 
     def _check_tree(self, target: Path, shown: str) -> None:
         """A directory must not reach outside the root through symbolic links."""
@@ -443,46 +450,68 @@ class RapidlintTools:
 
 
 class _SessionProbe:
-    """Registers, for one run, a plugin that keeps the engine's :class:`~rapidlint.engine.Session` (its tasks)."""
+    """A plugin registered once per host that hands each run's :class:`~rapidlint.engine.Session` to the box of
+    the thread that runs it (one probe for all calls: no class or registration per call, so nothing per call
+    is left for the cyclic collector, and calls in other threads do not see each other's box)."""
 
-    def __init__(self, host: Any, box: dict[str, Any]):
-        self.host = host
-        self.box = box
-        self.name = "rapidlint.mcp-session-probe"  # one run at a time (under _RUN_LOCK)
+    name = "rapidlint.mcp-session-probe"
 
-    def __enter__(self) -> "_SessionProbe":
-        from rapidlint.hookspecs import hookimpl
+    def __init__(self) -> None:
+        self.local = threading.local()
 
-        box = self.box
+    def install(self, host: Any) -> None:
+        if host.pm.get_plugin(self.name) is None:
+            host.pm.register(self, name=self.name)
 
-        class _Probe:
-            @hookimpl
-            def rapidlint_session_finish(self, session):
-                box["session"] = session
+    @contextmanager
+    def collect(self, box: dict[str, Any]):
+        self.local.box = box
+        try:
+            yield
+        finally:
+            self.local.box = None
 
-        self.host.pm.register(_Probe(), name=self.name)
-        return self
+    from rapidlint.hookspecs import hookimpl as _hookimpl
 
-    def __exit__(self, *exc: Any) -> None:
-        self.host.pm.unregister(name=self.name)
+    @_hookimpl
+    def rapidlint_session_finish(self, session):
+        box = getattr(self.local, "box", None)
+        if box is not None:
+            box["session"] = session
 
 
-class _cwd:
-    """Run with the working directory at ``path`` (callers hold :data:`_RUN_LOCK`)."""
+class _SharedCwd:
+    """The working directory at the root while any run is in progress; overlapping runs share it (all tool calls
+    of a server use the same root) and the last one to finish restores the old directory."""
 
-    def __init__(self, path: Path):
-        self.path = path
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.users = 0
         self.old = ""
+        self.path: Path | None = None
 
-    def __enter__(self) -> None:
-        self.old = os.getcwd()
-        os.chdir(self.path)
+    @contextmanager
+    def at(self, path: Path):
+        with self.lock:
+            if self.users and self.path != path:
+                raise ToolInputError("another server root is in use in this process")
+            if self.users == 0:
+                self.old = os.getcwd()
+                os.chdir(path)
+                self.path = path
+            self.users += 1
+        try:
+            yield
+        finally:
+            with self.lock:
+                self.users -= 1
+                if self.users == 0:
+                    os.chdir(self.old)
+                    self.path = None
 
-    def __exit__(self, *exc: Any) -> None:
-        os.chdir(self.old)
 
-
-_RUN_LOCK = threading.RLock()
+_SESSIONS = _SessionProbe()
+_CWD = _SharedCwd()
 
 
 def _close_rule(text: str, registry: Any) -> str | None:
@@ -523,13 +552,18 @@ def _module_file_name(source: str) -> str:
     return f"{m.group(1)}.mod" if m else "input.mod"
 
 
+def _short(message: str, limit: int = 2000) -> str:
+    """A message cut to ``limit`` characters (a 100 kB path argument must not come back whole)."""
+    return message if len(message) <= limit else message[: limit - 20] + " … (message cut)"
+
+
 def _tool_error(exc: BaseException) -> Exception:
     from rapidlint.errors import RapidlintError
     from rapidlint.source import SourceError
 
-    if isinstance(exc, (RapidlintError, SourceError, ToolInputError)):
-        return ToolInputError(str(exc))
-    return ToolInputError(f"internal error in rapidlint: {type(exc).__name__}: {exc}")
+    if isinstance(exc, (RapidlintError, SourceError, ToolInputError, safe_read.UnsafePath)):
+        return ToolInputError(_short(str(exc)))
+    return ToolInputError(_short(f"internal error in rapidlint: {type(exc).__name__}: {exc}"))
 
 
 # ------------------------------------------------------------------------------------------- MCP binding

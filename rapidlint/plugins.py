@@ -357,13 +357,28 @@ class CoreInputs:
     @hookimpl
     def rapidlint_inputs(self, config: "Config") -> dict[str, Callable[[], Any]]:
         loaders: dict[str, Callable[[], Any]] = {}
-        if config.cell:
-            loaders["cell"] = lambda path=config.resolve_path(config.cell): _load_cell(path)
-        if config.io:
-            loaders["io"] = lambda path=config.resolve_path(config.io): _load_io(path)
-        if config.spec:
-            loaders["spec"] = lambda path=config.resolve_path(config.spec): _load_spec(path)
+        for key, load in (("cell", _load_cell), ("io", _load_io), ("spec", _load_spec)):
+            value = getattr(config, key)
+            if value:
+                loaders[key] = lambda key=key, load=load, path=config.resolve_path(value): _confined_load(
+                    config, key, path, load)
         return loaders
+
+
+def _confined_load(config: "Config", key: str, path: Path, load: Callable[[Path], Any]) -> Any:
+    """Load an input; one a configuration file names (not the command line) must lie in its project tree, and
+    so must the files it names in turn (a cell's robot model and MOC.cfg)."""
+    from rapidlint import safe_read
+    from rapidlint.task import config_tree
+
+    tree = config_tree(config) if config.named_by_file(key) else ()
+    problem = safe_read.problem(path, f"{key} =", extra=tree)
+    if problem is not None:
+        raise config.error(key, problem + "; give files outside the project on the command line")
+    if not tree:
+        return load(path)
+    with safe_read.confined(*tree[0]):
+        return load(path)
 
 
 def _load_cell(path: Path) -> Any:

@@ -248,8 +248,15 @@ class Discoverer:
             out.notes.append(FileNote("RL005", pgf, str(exc), exc.line))
             return
         files = []
+        tree = safe_read.project_tree(pgf)
+        inside = ((tree, f"the project tree of {pgf.name}"),)
         for name, line in modules:
             path = pgf.parent / name
+            problem = safe_read.problem(path, f"module {name!r} listed in {pgf.name}", extra=inside)
+            if problem is not None:  # checked before the filesystem is asked: no existence oracle
+                out.notes.append(FileNote("RL005", pgf, problem + "; not read", line,
+                                          hint="a program file lists modules of its own project"))
+                continue
             if not path.is_file():
                 alt = _case_insensitive(path)
                 if alt is None:
@@ -568,17 +575,48 @@ def _case_insensitive(path: Path) -> Path | None:
     return None
 
 
+def config_tree(config: "Config") -> tuple[tuple[Path, str], ...]:
+    """The root that files a configuration file names must lie under: its project tree
+    (:func:`rapidlint.safe_read.project_tree`); none for the built-in defaults or a configuration given inline."""
+    if not config.path or config.path.startswith("<"):
+        return ()
+    tree = safe_read.project_tree(Path(config.path))
+    return ((tree, f"the project tree of {Path(config.path).name} ({tree})"),)
+
+
+def _fixed_prefix(pattern: Path) -> Path:
+    """The part of a glob before its first wildcard component (``/a/b/*/c.mod`` → ``/a/b``)."""
+    import glob
+
+    parts = []
+    for part in pattern.parts:
+        if glob.has_magic(part):
+            break
+        parts.append(part)
+    return Path(*parts) if parts else Path(".")
+
+
 def _expand(config: "Config", task: str, patterns: list[str]) -> list[Path]:
     """Files of a configured task: paths or globs relative to the configuration's directory."""
     import glob
 
     found: list[Path] = []
     seen: set[Path] = set()
+    key = f"tasks.{task}.files"
+    tree = config_tree(config)
     for pattern in patterns:
         base = config.resolve_path(pattern)
+        # The fixed part of the pattern must lie in the project (and under the server root): a configuration in
+        # a cloned repository must not make rapidlint read ~/.netrc. Checked before the filesystem is asked, so
+        # the message is the same whether the path exists or not.
+        problem = safe_read.problem(_fixed_prefix(base), repr(pattern), extra=tree)
+        if problem is not None:
+            raise config.error(key, problem + "; name files outside the project on the command line")
         matches = sorted(glob.glob(str(base), recursive=True)) if glob.has_magic(pattern) else [str(base)]
+        # a match that leads outside through a symbolic link is not one of the task's files
+        matches = [m for m in matches if safe_read.problem(m, key, extra=tree) is None]
         if not any(Path(m).is_file() for m in matches):
-            raise config.error(f"tasks.{task}.files", f"{pattern!r} matches no file (relative to {config.root})")
+            raise config.error(key, f"{pattern!r} matches no file (relative to {config.root})")
         for m in matches:
             p = Path(m)
             if p.is_file() and _resolved(p) not in seen:

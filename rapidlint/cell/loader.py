@@ -165,6 +165,9 @@ def _check_robot(cell: Cell, located: Located, path: str | None) -> None:
 def _moc_bounds(moc: Path, robot_name: str, located: Located, path: str | None) -> dict[int, tuple[float, float]]:
     from rapidlint.cfg import CfgError, load_cfg, robot_joint_bounds
 
+    problem = safe_read.problem(moc, "MOC configuration")
+    if problem is not None:  # outside the server root / project: said before the filesystem is asked
+        raise _at(located, path, ("robot", "moc_cfg"), problem)
     if not moc.is_file():
         raise _at(located, path, ("robot", "moc_cfg"), f"MOC configuration {str(moc)!r} does not exist")
     try:

@@ -28,8 +28,12 @@ def robot_model_problem(name: str) -> str | None:
 
 def robot_model_file_problem(path: Path) -> str | None:
     """``None`` when ``path`` is a valid robot model data file, else a sentence saying why not."""
+    from rapidlint import safe_read
     from rapidlint.kinematics import models
 
+    problem = safe_read.problem(path, "robot model file")
+    if problem is not None:  # outside the server root / project: said before the filesystem is asked
+        return problem
     if not path.is_file():
         return f"robot model file {str(path)!r} does not exist"
     try:
