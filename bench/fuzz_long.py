@@ -104,10 +104,27 @@ def _hypothesis_properties(seeds):
             raise AssertionError(f"non-finite numbers in the trace: {bad[:5]}")
         return text
 
+    def mutated_exec(case):
+        seed, data, _ = case
+        start = time.monotonic()
+        check_input(data, "mutant" + Path(seed).suffix.lower(), inputs={"cell": _seed_cell()})
+        _bounded(start)
+        return data
+
+    mcp = _McpWorld()
+
+    def mcp_call(case):
+        start = time.monotonic()
+        mcp.call(*case)
+        _bounded(start)
+        return repr(case)
+
     props = [
         ("grammar-programs", programs(grammatical=True), grammatical),
         ("misplaced-tokens", programs(grammatical=False), misplaced),
         ("mutated-files", mutated_files(seeds), mutated),
+        ("mutated-files-exec", mutated_files(seeds), mutated_exec),
+        ("mcp-tool-calls", mcp_calls(), mcp_call),
     ]
     try:
         import rapidlint.execution.interpreter  # noqa: F401
@@ -119,6 +136,133 @@ def _hypothesis_properties(seeds):
 
 
 _CATALOG = None
+_CELL = None
+#: issue #14's criteria: an input taking longer than this, or the process passing RSS_LIMIT_KB, is a failure.
+HANG_S = 10.0
+RSS_LIMIT_KB = 1024 * 1024
+
+
+def _seed_cell():
+    global _CELL
+    if _CELL is None:
+        from rapidlint.cell import load_cell
+
+        _CELL = load_cell(REPO / "fixtures" / "cells" / "seed_pick_place.yaml")
+    return _CELL
+
+
+def _bounded(start: float) -> None:
+    import resource
+
+    took = time.monotonic() - start
+    if took > HANG_S:
+        raise AssertionError(f"hang: one input took {took:.1f} s (> {HANG_S:g} s)")
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    if rss > RSS_LIMIT_KB:
+        raise AssertionError(f"memory: peak RSS {rss // 1024} MB (> 1 GB)")
+
+
+SECRET = "fuzz-SECRET-d41d8cd9"
+#: Paths an attacker would try, inside and outside the root (the root and the outside directory are made below).
+PATHS = ["prog/x.mod", "prog", ".", "prog/link.mod", "prog/pipe.mod", "prog/p.pgf", "../outside/secret.mod",
+         "{outside}/secret.mod", "{outside}/*", "/etc/passwd", "/etc/hostname", "/dev/zero", "/proc/self/environ",
+         "~/.netrc", "~", "prog/../../outside/secret.mod", "prog/x\x00.mod", "a" * 5000, "cells/seed.yaml",
+         "cfg/MOC.cfg", "**/*.mod", "prog/*.mod", "[z-a]", "*a" * 25 + "*b", ""]
+
+
+def mcp_calls():
+    """(tool, arguments) with generated paths, inline configurations and cells."""
+    from hypothesis import strategies as st
+
+    path = st.one_of(st.sampled_from(PATHS), st.text(max_size=40))
+    paths = st.lists(path, min_size=1, max_size=3)
+    toml_list = paths.map(lambda ps: "[" + ", ".join('"' + p.replace("\\", "\\\\").replace('"', '\\"')
+                                                      .replace("\x00", "\\u0000") + '"' for p in ps) + "]")
+    config = st.one_of(
+        toml_list.map(lambda ps: f"[tasks.t]\nfiles = {ps}\n"),
+        toml_list.map(lambda ps: f"exclude = {ps}\n"),
+        st.tuples(path, toml_list).map(lambda t: f'per-file-ignores = {{ "{t[0][:60]}" = ["RL1"] }}\n'),
+        st.sampled_from(["cell = \"/etc/passwd\"\n", "io = \"{outside}/secret.mod\"\n", "spec = \"~/.netrc\"\n",
+                         "a = " + "[" * 5000 + "]" * 5000 + "\n", "select = [\"RL1\"]\n"]),
+        st.text(max_size=200),
+    )
+    cell_key = st.sampled_from(["model", "moc_cfg", "model_file"])
+    cell = st.one_of(
+        st.tuples(cell_key, path).map(lambda t: ("cell-ref",) + t),
+        st.sampled_from([("cell-text", "robot: &a [" + "*a, " * 10 + "]\n"),
+                         ("cell-text", "a: &x " + "y" * 100_000 + "\nb: [" + ", ".join(["*x"] * 300) + "]\n"),
+                         ("cell-text", "robot: " + "[" * 20_000 + "]" * 20_000 + "\n"),
+                         ("cell-text", "robot:\n  model: " + "9" * 5000 + "\n"),
+                         ("cell-text", "robot:\n  model: a\x00b\n")]),
+        st.text(max_size=300).map(lambda t: ("cell-text", t)),
+    )
+    program = st.sampled_from([None, "MODULE m\n  PROC main()\n    reg1 := 1;\n  ENDPROC\nENDMODULE\n"])
+    return st.tuples(st.sampled_from(["validate_rapid", "build_correction_prompt", "simulate_rapid"]),
+                     st.one_of(st.none(), path), st.one_of(st.none(), config), st.one_of(st.none(), cell), program)
+
+
+class _McpWorld:
+    """A server root with a program, a .pgf, a FIFO, a link out, the seed cell — and a secret outside it."""
+
+    def __init__(self) -> None:
+        self.tools = None
+
+    def _make(self):
+        import shutil
+
+        from rapidlint.mcp_server import RapidlintTools
+
+        base = Path(tempfile.mkdtemp(prefix="rapidlint-mcp-fuzz-"))
+        root, outside = base / "root", base / "outside"
+        (root / "prog").mkdir(parents=True)
+        (root / "cells").mkdir()
+        (root / "cfg").mkdir()
+        outside.mkdir()
+        (outside / "secret.mod").write_text(f"{SECRET} := 1;\nMODULE s\nENDMODULE\n")
+        (root / "prog" / "x.mod").write_text("MODULE x\n  PROC main()\n    reg1 := 1;\n  ENDPROC\nENDMODULE\n")
+        (root / "prog" / "p.pgf").write_text(f"<Program><Module>x.mod</Module><Module>{outside}/secret.mod</Module>"
+                                             "<Module>../../outside/secret.mod</Module></Program>")
+        os.mkfifo(root / "prog" / "pipe.mod")
+        (root / "prog" / "link.mod").symlink_to(outside / "secret.mod")
+        shutil.copy(REPO / "fixtures" / "cells" / "seed_pick_place.yaml", root / "cells" / "seed.yaml")
+        shutil.copy(REPO / "fixtures" / "cfg" / "MOC.cfg", root / "cfg" / "MOC.cfg")
+        self.outside = outside
+        self.cell_text = (root / "cells" / "seed.yaml").read_text()
+        self.tools = RapidlintTools(root, no_plugins=True)
+
+    def call(self, tool, path, config, cell, program) -> None:
+        import re
+
+        from rapidlint.mcp_server import ToolInputError
+
+        if self.tools is None:
+            self._make()
+        fill = lambda v: v.replace("{outside}", str(self.outside)) if isinstance(v, str) else v  # noqa: E731
+        args = {"config": fill(config)}
+        if program is not None or path is None:
+            args["source"] = program or ""
+        else:
+            args["path"] = fill(path)
+        if cell is not None:
+            if cell[0] == "cell-ref":
+                key, value = cell[1], fill(cell[2]).replace("\n", " ")
+                text = re.sub(rf"(?m)^(\s*){key}:.*$", lambda m: f"{m.group(1)}{key}: '{value}'", self.cell_text,
+                              count=1)
+                if key not in self.cell_text:
+                    text = self.cell_text.replace("robot:\n", f"robot:\n  {key}: '{value}'\n", 1)
+                args["cell"] = text
+            else:
+                args["cell"] = cell[1]
+        elif tool == "simulate_rapid":
+            args["cell"] = "cells/seed.yaml"
+        try:
+            out = getattr(self.tools, tool)(**args).model_dump_json()
+        except ToolInputError as exc:
+            out = str(exc)
+            if "internal error" in out:
+                raise AssertionError(f"internal error from {tool}: {out[:500]}") from None
+        if SECRET in out:
+            raise AssertionError(f"{tool} leaked the secret outside the root: {args!r}")
 
 
 def _trace(text, cell):

@@ -292,7 +292,6 @@ def load_config(path: str | Path) -> Config:
 
     A ``pyproject.toml`` without ``[tool.rapidlint]`` gives the defaults (rooted at its directory).
     """
-    import tomllib
 
     from rapidlint import safe_read
 
@@ -303,11 +302,7 @@ def load_config(path: str | Path) -> Config:
         raise ConfigError("configuration file not found", path=str(p)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"cannot read configuration file: {exc}", path=str(p)) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        line = _toml_error_line(str(exc))
-        raise ConfigError(f"invalid TOML: {exc}", path=str(p), line=line) from None
+    data = parse_toml(text, str(p))
     prefix = ""
     if p.name == "pyproject.toml":
         data = data.get("tool", {}).get("rapidlint", {})
@@ -315,6 +310,28 @@ def load_config(path: str | Path) -> Config:
         if not isinstance(data, dict):
             raise ConfigError("must be a table", path=str(p), key="tool.rapidlint")
     return config_from_dict(data, path=str(p), root=p.resolve().parent, prefix=prefix, text=text)
+
+
+def parse_toml(text: str, path: str) -> dict[str, Any]:
+    """TOML text as a dict; too large, too deeply nested or invalid text is a :class:`ConfigError` naming the
+    file and line (``tomllib`` itself recurses per level: 20 000 levels were a ``RecursionError``)."""
+    import tomllib
+
+    from rapidlint.text_limits import nesting_problem, size_problem
+
+    too_big = size_problem(text)
+    if too_big:
+        raise ConfigError(f"the configuration is {too_big}", path=path)
+    deep = nesting_problem(text)
+    if deep:
+        raise ConfigError(f"the TOML is {deep[0]}; a configuration is far flatter", path=path, line=deep[1])
+    try:
+        return tomllib.loads(text)
+    except RecursionError:
+        raise ConfigError("the TOML is nested too deeply", path=path) from None
+    except tomllib.TOMLDecodeError as exc:
+        line = _toml_error_line(str(exc))
+        raise ConfigError(f"invalid TOML: {exc}", path=path, line=line) from None
 
 
 def config_from_dict(data: dict[str, Any], *, path: str | None = None, root: Path | None = None, prefix: str = "",

@@ -373,12 +373,12 @@ class RapidlintTools:
 
         if config is not None and config.strip():
             if _looks_like_text(config) or "=" in config:
-                import tomllib
+                from rapidlint.config import parse_toml
 
                 try:
-                    data = tomllib.loads(config)
-                except tomllib.TOMLDecodeError as exc:
-                    raise ToolInputError(f"config: invalid TOML: {exc}") from None
+                    data = parse_toml(config, "<config>")
+                except Exception as exc:  # noqa: BLE001
+                    raise _tool_error(exc) from None
                 if "tool" in data and isinstance(data["tool"], dict) and "rapidlint" in data["tool"]:
                     data = data["tool"]["rapidlint"]
                 try:

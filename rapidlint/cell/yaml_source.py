@@ -51,6 +51,14 @@ class Located:
 
 def read_cell_text(text: str, path: str | None) -> Located:
     """Parse YAML (JSON is YAML too) with line information; raise :class:`CellError` on bad syntax."""
+    from rapidlint.text_limits import nesting_problem, size_problem
+
+    too_big = size_problem(text)
+    if too_big:
+        raise CellError(f"the cell description is {too_big}", path=path)
+    deep = nesting_problem(text)
+    if deep:
+        raise CellError(f"the YAML is {deep[0]}; a cell description is far flatter", path=path, line=deep[1])
     loader = yaml.SafeLoader(text)
     try:
         node = loader.get_single_node()
@@ -66,6 +74,8 @@ def read_cell_text(text: str, path: str | None) -> Located:
             raise CellError(problems[0].message, path=path, line=problems[0].line, key=problems[0].key,
                             others=problems[1:])
         data = loader.construct_document(node)
+    except RecursionError:
+        raise CellError("the YAML is nested too deeply to be a cell description", path=path) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         what = exc.problem or exc.context or "syntax error"
@@ -76,6 +86,7 @@ def read_cell_text(text: str, path: str | None) -> Located:
         raise CellError(f"invalid YAML: {exc}", path=path) from None
     finally:
         loader.dispose()
+    lines.pop(_CHARS, None)
     return Located(data, lines)
 
 
@@ -90,10 +101,26 @@ def read_json_text(text: str, path: str | None) -> Located:
 
 
 MAX_VALUES = 100_000  # a real cell has hundreds; aliases that expand beyond this are an alias bomb
+MAX_CHARS = 5_000_000  # characters of all scalars once aliases are expanded
+_CHARS = ("<chars>",)  # the running character count, kept in the lines table (never a real key path)
+_INT_TAG = "tag:yaml.org,2002:int"
+_FLOAT_TAG = "tag:yaml.org,2002:float"
 
 
 def _index(node: Node, here: Path_, lines: dict[Path_, int], problems: list[CellError], path: str | None,
            active: set[int]) -> None:
+    if isinstance(node, ScalarNode):
+        # Aliases of one long string multiply it: count the characters as they expand (the old error path
+        # repr()'d the whole expanded value: 2.7 GB), and refuse numbers Python will not convert (> 4 300 digits).
+        budget = lines.setdefault(_CHARS, 0) + len(node.value)
+        lines[_CHARS] = budget
+        if budget > MAX_CHARS:
+            raise CellError(f"YAML aliases expand to more than {MAX_CHARS:,} characters; a cell description is far "
+                            "smaller (repeated `*alias` references?)", path=path, line=node.start_mark.line + 1,
+                            key=dotted(here))
+        if node.tag in (_INT_TAG, _FLOAT_TAG) and len(node.value) > 400:
+            problems.append(CellError(f"a number of {len(node.value)} digits; write it with an exponent (1E300)",
+                                      path=path, line=node.start_mark.line + 1, key=dotted(here)))
     if len(lines) > MAX_VALUES:
         raise CellError(f"YAML aliases expand to more than {MAX_VALUES:,} values; a cell description is far "
                         "smaller (repeated `*alias` references?)", path=path, line=node.start_mark.line + 1,
