@@ -12,15 +12,23 @@ time: a file that cannot be read, is corrupt, was written for another key or hol
 ignored and replaced; a directory that cannot be written is simply not used.
 
 Where: ``$XDG_CACHE_HOME/rapidlint`` (an absolute ``XDG_CACHE_HOME`` only, as the XDG specification asks), else
-``~/.cache/rapidlint``. ``RAPIDLINT_NO_CACHE=1`` turns the cache off. The files are pickles, read back only from
-this per-user directory (created private to the user): whoever can write there can already run code as the user.
+``~/.cache/rapidlint``. ``RAPIDLINT_NO_CACHE=1`` turns the cache off.
+
+**Nothing in the cache can run code.** The files are pickles, but they are read back by an unpickler that
+resolves only the data classes the caller names (the catalog's pydantic models, the parser's table dataclasses):
+any other global — ``os.system``, ``builtins.eval``, a class with side effects — makes the file a miss, so a
+planted file cannot execute anything, only fail to load. On top of that the directory and each file must be owned
+by the current user and writable by nobody else (a cache restored from a shared CI cache or created by another
+user is not used, and nothing is written into it); files are created ``0600`` in a ``0700`` directory.
 """
 
 from __future__ import annotations
 
 import hashlib
+import io
 import os
 import pickle
+import stat
 import sys
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -63,17 +71,44 @@ def _path(name: str, key: str) -> Path | None:
     return None if directory is None else directory / f"{name}-{key}{SUFFIX}"
 
 
-def load(name: str, key: str, accept: Callable[[Any], bool]) -> Any | None:
-    """The value stored as ``name`` under ``key``, or None (missing, unreadable, corrupt, or ``accept`` says no)."""
+def trusted(path: Path, *, directory: bool) -> bool:
+    """True when ``path`` (not followed if a link) is a directory / regular file owned by the current user and
+    writable by nobody else."""
+    try:
+        st = os.lstat(path)
+    except OSError:
+        return False
+    kind_ok = stat.S_ISDIR(st.st_mode) if directory else stat.S_ISREG(st.st_mode)
+    owner_ok = not hasattr(os, "getuid") or st.st_uid == os.getuid()
+    return kind_ok and owner_ok and not st.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+
+
+class _DataUnpickler(pickle.Unpickler):
+    """Resolves only the classes it was given; any other global fails the load (so no code can run)."""
+
+    def __init__(self, data: bytes, allowed: frozenset[tuple[str, str]]):
+        super().__init__(io.BytesIO(data))
+        self.allowed = allowed
+
+    def find_class(self, module: str, name: str) -> Any:
+        if (module, name) not in self.allowed:
+            raise pickle.UnpicklingError(f"{module}.{name} is not a data class of this cache entry")
+        return super().find_class(module, name)
+
+
+def load(name: str, key: str, accept: Callable[[Any], bool], classes: Iterable[type] = ()) -> Any | None:
+    """The value stored as ``name`` under ``key``, or None (missing, unreadable, corrupt, not the user's own,
+    holding anything but ``classes`` and plain data, or ``accept`` says no)."""
     path = _path(name, key)
-    if path is None:
+    if path is None or not trusted(path.parent, directory=True) or not trusted(path, directory=False):
         return None
     try:
         data = path.read_bytes()
     except OSError:
         return None
+    allowed = frozenset((c.__module__, c.__qualname__) for c in classes)
     try:
-        stored = pickle.loads(data)
+        stored = _DataUnpickler(data, allowed).load()
     except Exception:  # noqa: BLE001 - any damage (truncation, a class that moved, garbage) is just a miss
         return None
     if not (isinstance(stored, tuple) and len(stored) == 2 and stored[0] == key):
@@ -94,7 +129,12 @@ def store(name: str, key: str, value: Any) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         path.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
-        tmp.write_bytes(pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL))
+        if not trusted(path.parent, directory=True):
+            return  # someone else's (or a shared) directory: do not write into it
+        data = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
         os.replace(tmp, path)  # atomic: a concurrent reader sees the old file or the new one, never half of one
     except Exception:  # noqa: BLE001 - unwritable, full or odd: go on without a cache
         try:

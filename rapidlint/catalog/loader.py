@@ -100,13 +100,21 @@ def read_base_entries(data_dir: Path) -> BaseEntries:
     files = [(data_dir / name, _read_bytes(data_dir / name), model) for name, model in BASE_FILES]
     key = _cache_key(files)
     if key is not None:
-        cached = cache.load(CACHE_NAME, key, _is_base_entries)
+        cached = cache.load(CACHE_NAME, key, _is_base_entries, _cached_classes())
         if cached is not None:
             return cached
     result = _validate_base_entries(files)
     if key is not None:
         cache.store(CACHE_NAME, key, result)
     return result
+
+
+def _cached_classes() -> list[type]:
+    """The classes a cached :class:`BaseEntries` may hold: it and the catalog's own models, nothing else."""
+    from rapidlint.catalog import models
+
+    return [BaseEntries] + [v for v in vars(models).values()
+                            if isinstance(v, type) and v.__module__ == models.__name__]
 
 
 def _validating_code() -> tuple[bytes, ...] | None:

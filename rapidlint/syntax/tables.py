@@ -49,7 +49,7 @@ def grammar_tables() -> GrammarTables:
 
     text = GRAMMAR_PATH.read_bytes()
     key = cache.cache_key([text, str(FORMAT).encode(), _lark_version().encode()])
-    stored = cache.load(CACHE_NAME, key, lambda v: isinstance(v, GrammarTables))
+    stored = cache.load(CACHE_NAME, key, lambda v: isinstance(v, GrammarTables), (GrammarTables, RuleShape))
     if stored is not None:
         return stored
     tables = build_tables(text.decode("utf-8"))

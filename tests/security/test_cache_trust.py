@@ -1,0 +1,83 @@
+"""Issue #14, section 3: the per-user cache never runs code from a file, and ignores directories it cannot trust."""
+
+from __future__ import annotations
+
+import os
+import pickle
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from rapidlint import cache
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+class _Planted:
+    def __reduce__(self):
+        return (os.system, (f"touch {os.environ['PLANT_MARK']}",))
+
+
+def _plant(directory: Path, mark: Path) -> None:
+    """A pickle under every name and key the next run will look up, that runs a command when unpickled."""
+    os.environ["PLANT_MARK"] = str(mark)
+    payload = pickle.dumps(("x", _Planted()))
+    env = {**os.environ, "XDG_CACHE_HOME": str(directory.parent)}
+    # learn the file names a run uses: run once into a scratch cache, then replace each file with the payload
+    subprocess.run([sys.executable, "-m", "rapidlint", "check", "--no-plugins", str(REPO / "fixtures" / "programs"
+                                                                                   / "seed")],
+                   env=env, capture_output=True, timeout=300)
+    files = sorted(directory.glob("*.pickle"))
+    assert files, "the run stored nothing in the cache"
+    for f in files:
+        key = f.name.split("-")[-1][: -len(".pickle")]
+        f.write_bytes(pickle.dumps((key, _Planted())))
+
+
+def _run(directory: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "XDG_CACHE_HOME": str(directory.parent)}
+    return subprocess.run([sys.executable, "-m", "rapidlint", "check", "--no-plugins",
+                           str(REPO / "fixtures" / "programs" / "seed")], env=env, capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_planted_pickles_do_not_run(tmp_path):
+    directory = tmp_path / "xdg" / "rapidlint"
+    mark = tmp_path / "pwned"
+    _plant(directory, mark)
+    result = _run(directory)
+    assert not mark.exists(), "a pickle planted in the cache was executed"
+    assert result.returncode in (0, 1), result.stderr
+
+
+def test_a_cache_directory_writable_by_others_is_not_used(tmp_path):
+    directory = tmp_path / "xdg" / "rapidlint"
+    directory.mkdir(parents=True)
+    directory.chmod(0o777)
+    _run(directory)
+    assert not list(directory.glob("*.pickle")), "rapidlint wrote into a world-writable cache directory"
+    directory.chmod(0o700)
+    _run(directory)
+    assert list(directory.glob("*.pickle"))
+    for f in directory.glob("*.pickle"):
+        assert f.stat().st_mode & 0o077 == 0  # private files
+
+
+def test_load_refuses_foreign_globals_and_untrusted_files(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.delenv("RAPIDLINT_NO_CACHE", raising=False)
+    (tmp_path / "rapidlint").mkdir(mode=0o700)
+    cache.store("t", "k", {"a": [1, 2.0, "x"]})
+    assert cache.load("t", "k", lambda v: True) == {"a": [1, 2.0, "x"]}  # plain data needs no class
+    path = tmp_path / "rapidlint" / "t-k.pickle"
+    path.write_bytes(pickle.dumps(("k", Path("/"))))  # any class not named by the caller: a miss
+    assert cache.load("t", "k", lambda v: True) is None
+    assert cache.load("t", "k", lambda v: True, (type(Path("/")),)) is not None
+    path.chmod(0o666)
+    assert cache.load("t", "k", lambda v: True, (type(Path("/")),)) is None
+    if os.getuid() == 0:
+        os.chown(path, 12345, 12345)
+        path.chmod(0o600)
+        assert cache.load("t", "k", lambda v: True, (type(Path("/")),)) is None
