@@ -366,7 +366,10 @@ def _finish_fix(args, result, formatter, fail_on: str, *, stdin: bool, original:
         sys.stdout.flush()
         return _output(args, report, formatter, fail_on, stdin=True, stream=sys.stderr)
     result.write()
-    return _output(args, report, formatter, fail_on, stdin=False)
+    for path, problem in result.not_written:  # reported, and the other files are still written
+        _err(f"{path}: {problem}")
+    code = _output(args, report, formatter, fail_on, stdin=False)
+    return 2 if result.not_written else code
 
 
 def _write(text: str, output_file: str | None, stream) -> None:

@@ -40,12 +40,65 @@ class FixResult:
         return "".join(unified_diff(original, new) for original, new in self.changed.values())
 
     def write(self) -> list[str]:
-        """Write the changed files in their original encoding (BOM kept); returns the paths written."""
+        """Write the changed files in their original encoding (BOM kept); returns the paths written.
+
+        Files that could not be written safely are left as they are and listed in :attr:`not_written`."""
         written = []
+        self.not_written = []
         for path, (original, new) in self.changed.items():
-            Path(path).write_bytes(encode_like(original, new))
-            written.append(path)
+            problem = write_if_unchanged(Path(path), original.raw, encode_like(original, new))
+            if problem is None:
+                written.append(path)
+            else:
+                self.not_written.append((path, problem))
         return written
+
+    not_written: list[tuple[str, str]] = field(default_factory=list)
+
+
+def write_if_unchanged(path: Path, expected: bytes, new: bytes) -> str | None:
+    """Replace ``path`` by ``new`` only if it still holds ``expected`` (what the fixes were computed on); None on
+    success, else why not.
+
+    The new text goes to a temporary file in the same directory, which is renamed over the original (atomic: a
+    reader sees the old file or the new one), after checking again that the file on disk is unchanged — an edit
+    saved while rapidlint ran is kept, not overwritten. A link is followed: the file it points at is replaced.
+    """
+    import hashlib
+    import os
+    import tempfile
+
+    target = path.resolve()
+
+    def unchanged() -> bool:
+        try:
+            return hashlib.sha256(target.read_bytes()).digest() == hashlib.sha256(expected).digest()
+        except OSError:
+            return False
+
+    if not unchanged():
+        return "the file changed since it was read (an edit saved during the run?); not fixed, run again"
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".rapidlint-fix")
+        with os.fdopen(fd, "wb") as f:
+            f.write(new)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, target.stat().st_mode & 0o7777)
+        if not unchanged():
+            return "the file changed while the fix was written; not fixed, run again"
+        os.replace(tmp, target)
+        tmp = None
+    except OSError as exc:
+        return f"cannot be written: {exc.strerror or exc}; not fixed"
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+    return None
 
 
 def fixable_in(report: "Report", *, unsafe: bool) -> dict[str, list[Fix]]:
