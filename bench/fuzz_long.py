@@ -107,7 +107,7 @@ def _hypothesis_properties(seeds):
     def mutated_exec(case):
         seed, data, _ = case
         start = time.monotonic()
-        check_input(data, "mutant" + Path(seed).suffix.lower(), inputs={"cell": _seed_cell()})
+        check_input(data, "mutant" + Path(seed).suffix.lower(), linter=_exec_linter())
         _bounded(start)
         return data
 
@@ -149,6 +149,19 @@ def _seed_cell():
 
         _CELL = load_cell(REPO / "fixtures" / "cells" / "seed_pick_place.yaml")
     return _CELL
+
+
+_EXEC_LINTER = None
+
+
+def _exec_linter():
+    """One linter with the seed cell, reused (as an editor integration would): the execution tier on."""
+    global _EXEC_LINTER
+    if _EXEC_LINTER is None:
+        from rapidlint.engine import Linter
+
+        _EXEC_LINTER = Linter(no_plugins=True, inputs={"cell": _seed_cell()})
+    return _EXEC_LINTER
 
 
 def _bounded(start: float) -> None:
@@ -334,23 +347,29 @@ def atheris_available() -> bool:
     return True
 
 
-def run_atheris_child(seconds: float) -> tuple[int, int]:
-    """Run the atheris child process; returns (inputs, distinct failures) from its last JSON line."""
+def run_atheris_child(seconds: float, exec_tier: bool = False) -> tuple[int, int]:
+    """Run the atheris child process; returns (inputs, distinct failures) from its last JSON line. With
+    ``exec_tier`` every input is linted with the seed cell, so the interpreter runs the mutated programs."""
     from tests.reliability.mutations import seed_files
 
     with tempfile.TemporaryDirectory(prefix="rapidlint-fuzz-") as corpus:
         for i, seed in enumerate(seed_files(max_bytes=65_536)):
             (Path(corpus) / f"seed{i:04d}{seed.suffix.lower()}").write_bytes(seed.read_bytes())
         stats = Path(corpus) / "stats.json"
+        # issue #14's bounds: an input over 10 s or a process over 1 GB is a failure (libFuzzer stops on it)
         cmd = [sys.executable, str(Path(__file__).resolve()), "--atheris-child", f"-max_total_time={int(seconds)}",
-               "-max_len=65536", "-rss_limit_mb=4096", "-timeout=30", corpus]
-        env = {**os.environ, "RAPIDLINT_FUZZ_STATS": str(stats)}
+               "-max_len=65536", f"-rss_limit_mb={RSS_LIMIT_KB // 1024}", f"-timeout={int(HANG_S)}", corpus]
+        env = {**os.environ, "RAPIDLINT_FUZZ_STATS": str(stats), "RAPIDLINT_FUZZ_EXEC": "1" if exec_tier else ""}
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=seconds + 600, env=env)
         # libFuzzer ends the process itself (no atexit), so the child keeps its counts in a file.
         if not stats.is_file():
             tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-15:])
             raise RuntimeError(f"the atheris child ran no input (exit {proc.returncode}):\n{tail}")
         summary = json.loads(stats.read_text())
+        if proc.returncode not in (0,) and "Done " not in proc.stderr:  # libFuzzer stopped on a crash/timeout/OOM
+            tail = "\n".join(proc.stderr.splitlines()[-12:])
+            print(f"atheris child stopped early (exit {proc.returncode}):\n{tail}", flush=True)
+            summary["failures"] += 1
     return summary["inputs"], summary["failures"]
 
 
@@ -368,11 +387,12 @@ def _atheris_child_main(argv: list[str]) -> None:
     failures = Failures()
     stats = {"inputs": 0, "failures": 0}
     stats_file = Path(os.environ["RAPIDLINT_FUZZ_STATS"])
+    linter = _exec_linter() if os.environ.get("RAPIDLINT_FUZZ_EXEC") else None
 
     def one_input(data: bytes) -> None:
         stats["inputs"] += 1
         try:
-            check_input(data, "fuzz.mod")
+            check_input(data, "fuzz.mod", linter=linter)
         except Exception as exc:  # noqa: BLE001 - recorded and counted; fuzzing goes on
             if failures.record("atheris-bytes", exc, data):
                 stats["failures"] += 1
@@ -395,6 +415,8 @@ def main() -> int:
                     help="auto: hypothesis, then atheris if installed")
     ap.add_argument("--atheris-share", type=float, default=0.4,
                     help="fraction of the time given to atheris in auto mode (default 0.4)")
+    ap.add_argument("--atheris-exec", action="store_true",
+                    help="atheris lints every input with the seed cell (the execution tier runs the mutants)")
     args = ap.parse_args()
     os.environ.setdefault("RAPIDLINT_NO_PLUGINS", "1")
     total = args.minutes * 60
@@ -412,8 +434,8 @@ def main() -> int:
     if use_atheris:
         seconds = max(10.0, total - (time.monotonic() - start))
         print(f"atheris: {seconds:.0f} s of coverage-guided byte fuzzing", flush=True)
-        inputs, found = run_atheris_child(seconds)
-        rows.append(("atheris: raw bytes", inputs, found))
+        inputs, found = run_atheris_child(seconds, exec_tier=args.atheris_exec)
+        rows.append(("atheris: raw bytes" + (" + execution tier" if args.atheris_exec else ""), inputs, found))
     elapsed = time.monotonic() - start
     width = max(len(r[0]) for r in rows)
     print(f"\n{'engine: property'.ljust(width)}  {'inputs':>9}  {'failures':>8}")

@@ -84,6 +84,9 @@ MAX_ARRAY_VALUES = 1_000_000
 #: Array values created or copied (a declaration's default, an assignment, an IN argument) per statement of the
 #: step budget: copying a 1 000 000-value array costs as much as 10 000 statements, so loops of copies end too.
 VALUES_PER_STEP = 100
+#: Moves simulated per run (each costs milliseconds of kinematics and collision checks); a real production cycle
+#: has a few hundred, an endless motion loop used to run 12 000 (18 s, 400 MB) before the time budget ended it.
+DEFAULT_MAX_MOVES = 1_000
 
 #: Instruction categories of the catalog whose instructions are simulated as no-ops with one note each.
 NO_OP_CATEGORIES = frozenset({"file", "socket", "rawbytes", "comm", "sensor"})
@@ -178,7 +181,7 @@ class Interpreter:
 
     def __init__(self, files: list["ParsedFile"], cell: Any, robot: Any, catalog: Any, entry: str = "main", *,
                  step_budget: int = DEFAULT_STEP_BUDGET, time_budget_s: float = DEFAULT_TIME_BUDGET_S,
-                 max_depth: int = DEFAULT_MAX_DEPTH):
+                 max_depth: int = DEFAULT_MAX_DEPTH, max_moves: int = DEFAULT_MAX_MOVES):
         from rapidlint.execution.moves import RobotMotion
 
         self.files = files
@@ -188,6 +191,7 @@ class Interpreter:
         self.step_budget = step_budget
         self.time_budget_s = time_budget_s
         self.max_depth = max_depth
+        self.max_moves = max_moves
         self.trace = Trace(cell=cell, robot=robot, entry=entry,
                            initial_joints=tuple(float(j) for j in cell.robot.initial_joints),
                            step_budget=step_budget, time_budget_s=time_budget_s)
@@ -1374,7 +1378,8 @@ def robot_model_for(cell: Any) -> Any:
 
 def simulate_files(files: list["ParsedFile"], cell: Any, *, entry: str = "main", catalog: Any = None,
                    robot: Any = None, step_budget: int = DEFAULT_STEP_BUDGET,
-                   time_budget_s: float = DEFAULT_TIME_BUDGET_S, max_depth: int = DEFAULT_MAX_DEPTH) -> Trace:
+                   time_budget_s: float = DEFAULT_TIME_BUDGET_S, max_depth: int = DEFAULT_MAX_DEPTH,
+                   max_moves: int = DEFAULT_MAX_MOVES) -> Trace:
     """Simulate the task made of ``files`` in ``cell`` from PROC ``entry``."""
     if cell is None:
         raise SimulationError("the execution tier needs a cell description (--cell CELL.yaml)")
@@ -1385,7 +1390,7 @@ def simulate_files(files: list["ParsedFile"], cell: Any, *, entry: str = "main",
     if robot is None:
         robot = robot_model_for(cell)
     ip = Interpreter(files, cell, robot, catalog, entry, step_budget=step_budget, time_budget_s=time_budget_s,
-                     max_depth=max_depth)
+                     max_depth=max_depth, max_moves=max_moves)
     return ip.run()
 
 

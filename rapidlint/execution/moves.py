@@ -149,6 +149,12 @@ class RobotMotion:
         """Execute one move. ``kind``: ``J`` (MoveJ …), ``L`` (MoveL …), ``C`` (MoveC …), ``A`` (MoveAbsJ)."""
         ip = self.ip
         trace = ip.trace
+        if len(trace.segments) >= ip.max_moves:
+            from rapidlint.execution.errors import BudgetExceeded
+            from rapidlint.execution.trace import Termination
+
+            raise BudgetExceeded(Termination.too_large, f"more than {ip.max_moves} moves; the simulation checks the "
+                                 f"first {ip.max_moves} of a run")
         name = A.routine_name
         seg = MotionSegment(index=len(trace.segments), instruction=name, source=ip.ref(st, frame),
                             time_start=ip.now, start_joints=self.joints)

@@ -173,8 +173,8 @@ EXEC_CASES: tuple[LimitCase, ...] = (
     LimitCase("ERROR handler RETRY forever", lambda n: RETRY_LOOP, 1, 1, "", ("RL391",), needs_cell=True),
     LimitCase("FOR 1 TO 1E9", lambda n: HUGE_FOR, 1, 1, "", ("RL391",), needs_cell=True),
     LimitCase("WaitUntil that never holds", lambda n: WAIT_FOREVER, 1, 1, "", ("RL397",), needs_cell=True),
-    LimitCase("endless motion cycle", lambda n: MOTION_LOOP, 1, 1, "", ("RL392",), needs_cell=True,
-              note="runs to the 3600 s simulated-time budget"),
+    LimitCase("endless motion cycle", lambda n: MOTION_LOOP, 1, 1, "", ("RL399",), needs_cell=True,
+              note="stops after 1 000 moves (issue #14; it ran 12 000 moves to the 3 600 s simulated-time budget)"),
     # issue #14: work on data counts in the step budget, arrays past the simulation's size are refused
     LimitCase("empty FOR 1 TO 1E9", lambda n: EMPTY_FOR, 1, 1, "", ("RL391",), needs_cell=True),
     LimitCase("VAR num a{100000000}", lambda n: huge_array("VAR num a{100000000}"), 1, 1, "", ("RL399",),
