@@ -106,7 +106,7 @@ def _hypothesis_properties(seeds):
 
     def mutated_exec(case):
         seed, data, _ = case
-        start = time.monotonic()
+        start = time.process_time()
         check_input(data, "mutant" + Path(seed).suffix.lower(), linter=_exec_linter())
         _bounded(start)
         return data
@@ -114,7 +114,7 @@ def _hypothesis_properties(seeds):
     mcp = _McpWorld()
 
     def mcp_call(case):
-        start = time.monotonic()
+        start = time.process_time()
         mcp.call(*case)
         _bounded(start)
         return repr(case)
@@ -137,8 +137,11 @@ def _hypothesis_properties(seeds):
 
 _CATALOG = None
 _CELL = None
-#: issue #14's criteria: an input taking longer than this, or the process passing RSS_LIMIT_KB, is a failure.
+#: issue #14's criteria: an input taking longer than this, or the process passing RSS_LIMIT_KB, is a failure. The
+#: time is the process's CPU time (on a shared 2-core machine at load 13 wall time says little); libFuzzer's own
+#: wall-clock timeout (WALL_BACKSTOP_S) catches an input that blocks without using CPU.
 HANG_S = 10.0
+WALL_BACKSTOP_S = 60
 RSS_LIMIT_KB = 1024 * 1024
 
 
@@ -167,9 +170,9 @@ def _exec_linter():
 def _bounded(start: float) -> None:
     import resource
 
-    took = time.monotonic() - start
+    took = time.process_time() - start
     if took > HANG_S:
-        raise AssertionError(f"hang: one input took {took:.1f} s (> {HANG_S:g} s)")
+        raise AssertionError(f"hang: one input took {took:.1f} s of CPU (> {HANG_S:g} s)")
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     if rss > RSS_LIMIT_KB:
         raise AssertionError(f"memory: peak RSS {rss // 1024} MB (> 1 GB)")
@@ -358,7 +361,7 @@ def run_atheris_child(seconds: float, exec_tier: bool = False) -> tuple[int, int
         stats = Path(corpus) / "stats.json"
         # issue #14's bounds: an input over 10 s or a process over 1 GB is a failure (libFuzzer stops on it)
         cmd = [sys.executable, str(Path(__file__).resolve()), "--atheris-child", f"-max_total_time={int(seconds)}",
-               "-max_len=65536", f"-rss_limit_mb={RSS_LIMIT_KB // 1024}", f"-timeout={int(HANG_S)}", corpus]
+               "-max_len=65536", f"-rss_limit_mb={RSS_LIMIT_KB // 1024}", f"-timeout={WALL_BACKSTOP_S}", corpus]
         env = {**os.environ, "RAPIDLINT_FUZZ_STATS": str(stats), "RAPIDLINT_FUZZ_EXEC": "1" if exec_tier else ""}
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=seconds + 600, env=env)
         # libFuzzer ends the process itself (no atexit), so the child keeps its counts in a file.
@@ -392,7 +395,9 @@ def _atheris_child_main(argv: list[str]) -> None:
     def one_input(data: bytes) -> None:
         stats["inputs"] += 1
         try:
+            start = time.process_time()
             check_input(data, "fuzz.mod", linter=linter)
+            _bounded(start)
         except Exception as exc:  # noqa: BLE001 - recorded and counted; fuzzing goes on
             if failures.record("atheris-bytes", exc, data):
                 stats["failures"] += 1

@@ -42,6 +42,12 @@ from rapidlint.diagnostics import Diagnostic, Tier
 
 SERVER_NAME = "rapidlint"
 MAX_SOURCE_CHARS = 5_000_000
+#: Wall-clock budget of one lint/simulate call; past it the call stops (at its next check) with a tool error.
+CALL_BUDGET_S = 120.0
+#: Lint calls running at once (each in its own worker thread); explain_rule / list_rules never wait for them.
+MAX_RUNNING = 2
+#: Lint calls waiting for a worker; one more is refused with "busy" rather than queued without bound.
+MAX_WAITING = 8
 CONFIG_NAMES = ("rapidlint.toml", "pyproject.toml")
 _RAPIDLINT_TABLE = re.compile(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", re.MULTILINE)
 
@@ -588,8 +594,20 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
 
     tools = RapidlintTools(root, no_plugins=no_plugins)
     server = MCPServer(SERVER_NAME, version=__version__, instructions=INSTRUCTIONS, log_level="WARNING")
+    runner = _CallRunner()
 
     def guarded(fn):
+        """A lint tool as a coroutine: it runs in a worker thread under a budget; a cancelled request stops it."""
+        async def call(**kwargs):
+            try:
+                return await runner.run(fn, kwargs)
+            except ToolInputError as exc:
+                raise ToolError(str(exc)) from None
+            except Exception as exc:  # noqa: BLE001 - never crash the server
+                raise ToolError(str(_tool_error(exc))) from None
+        return call
+
+    def quick(fn):
         def call(**kwargs):
             try:
                 return fn(**kwargs)
@@ -602,25 +620,25 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
     @server.tool(description="Lint an ABB RAPID program: structural and semantic checks always, the execution "
                              "tier when a cell is given, task conformance when a specification is given. Returns "
                              "the diagnostics (code, severity, message, hint, location, fix).")
-    def validate_rapid(source: SourceArg = None, path: PathArg = None, cell: CellArg = None, spec: SpecArg = None,
+    async def validate_rapid(source: SourceArg = None, path: PathArg = None, cell: CellArg = None, spec: SpecArg = None,
                        config: ConfigArg = None, file_name: NameArg = None) -> ValidationResult:
-        return guarded(tools.validate_rapid)(source=source, path=path, cell=cell, spec=spec, config=config,
+        return await guarded(tools.validate_rapid)(source=source, path=path, cell=cell, spec=spec, config=config,
                                               file_name=file_name)
 
     @server.tool(description="Simulate an ABB RAPID program in a cell (offline): the execution tier's findings "
                              "(reach, joint limits, configuration, grips and releases, collisions), how the run "
                              "ended, final joint values, where each part ended up and the cycle time.")
-    def simulate_rapid(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
+    async def simulate_rapid(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
                        source: SourceArg = None, path: PathArg = None, config: ConfigArg = None,
                        file_name: NameArg = None) -> SimulationResult:
-        return guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
+        return await guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
                                               file_name=file_name)
 
     @server.tool(description="The documentation of one rapidlint rule (by code such as RL204 or by name): what "
                              "it finds, why it matters, an example and how to fix it.")
     def explain_rule(rule: Annotated[str, Field(description="A rule code (RL102) or name (missing-semicolon).",
                                                 min_length=1, max_length=80)]) -> RuleDoc:
-        return guarded(tools.explain_rule)(rule=rule)
+        return quick(tools.explain_rule)(rule=rule)
 
     @server.tool(description="List the installed rapidlint rules, optionally of one tier or matching a selector "
                              "(a code, prefix such as RL2, or name).")
@@ -628,21 +646,57 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
                                    Field(description="Only rules of this tier.")] = None,
                    select: Annotated[str | None, Field(description="A selector: code, prefix or rule name.",
                                                        max_length=80)] = None) -> RuleList:
-        return guarded(tools.list_rules)(tier=tier, select=select)
+        return quick(tools.list_rules)(tier=tier, select=select)
 
     @server.tool(description="Lint a RAPID program and build the correction prompt for a language model: the "
                              "findings grouped by routine with hints, the catalog signatures of the instructions "
                              "involved, the task, the program and the instruction to return one complete module.")
-    def build_correction_prompt(source: SourceArg = None, path: PathArg = None,
+    async def build_correction_prompt(source: SourceArg = None, path: PathArg = None,
                                 task: Annotated[str | None, Field(description="What the program must do.",
                                                                   max_length=100_000)] = None,
                                 cell: CellArg = None, spec: SpecArg = None, config: ConfigArg = None,
                                 file_name: NameArg = None) -> CorrectionPrompt:
-        return guarded(tools.build_correction_prompt)(source=source, path=path, task=task, cell=cell, spec=spec,
+        return await guarded(tools.build_correction_prompt)(source=source, path=path, task=task, cell=cell, spec=spec,
                                                       config=config, file_name=file_name)
 
     server.rapidlint_tools = tools  # type: ignore[attr-defined]
     return server
+
+
+class _CallRunner:
+    """Runs lint calls in worker threads: at most :data:`MAX_RUNNING` at once, :data:`MAX_WAITING` waiting, each
+    under :data:`CALL_BUDGET_S` and stopped when its request is cancelled (the thread polls
+    :func:`rapidlint.call_budget.poll`; the event loop is never blocked, so other requests are answered)."""
+
+    def __init__(self) -> None:
+        import anyio
+
+        self.limiter = anyio.CapacityLimiter(MAX_RUNNING)
+        self.pending = 0
+
+    async def run(self, fn: Any, kwargs: dict[str, Any]) -> Any:
+        import anyio
+
+        from rapidlint import call_budget
+
+        if self.pending >= MAX_WAITING + MAX_RUNNING:
+            raise ToolInputError(f"the server is busy ({MAX_RUNNING} calls running, {MAX_WAITING} waiting); "
+                                 "try again shortly")
+        cancel = threading.Event()
+
+        def work() -> Any:
+            with call_budget.scope(cancel, CALL_BUDGET_S):
+                try:
+                    return fn(**kwargs)
+                except call_budget.CallAborted as exc:
+                    raise ToolInputError(f"stopped: {exc.reason}") from None
+
+        self.pending += 1
+        try:
+            return await anyio.to_thread.run_sync(work, limiter=self.limiter, abandon_on_cancel=True)
+        finally:
+            self.pending -= 1
+            cancel.set()  # a cancelled request: the worker stops at its next poll (a finished one: no effect)
 
 
 def serve(root: str | Path, *, no_plugins: bool = False) -> None:

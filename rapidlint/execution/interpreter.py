@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from rapidlint import call_budget
 from rapidlint.errors import RapidlintError
 from rapidlint.execution import builtins as builtin_functions
 from rapidlint.execution.arguments import BoundArgs
@@ -546,6 +547,8 @@ class Interpreter:
 
     def exec_stmt(self, st: ast.Stmt, frame: Frame) -> None:
         self.steps += 1
+        if not self.steps & 1023:
+            call_budget.poll()  # a cancelled MCP request or a call past its budget stops here
         if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
             self._current = (st, frame)
             self._out_of_steps()
@@ -696,6 +699,8 @@ class Interpreter:
             while lo <= i <= hi:
                 var.value = i
                 self.steps += 1  # each iteration counts, so an empty FOR to 1E9 still ends
+                if not self.steps & 1023:
+                    call_budget.poll()
                 self.exec_block(st.body, frame)
                 if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
                     self._current = (st, frame)

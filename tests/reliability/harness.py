@@ -16,7 +16,7 @@ import time
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-#: Seconds one input (both runs) may take before it counts as a hang.
+#: Seconds of CPU one input (both runs) may take before it counts as a hang.
 TIME_BOUND_S = 20.0
 
 _NON_FINITE = re.compile(r"\b(nan|-?inf(inity)?)\b", re.I)
@@ -79,10 +79,10 @@ def check_input(data: bytes | str, path: str = "fuzz.mod", *, linter=None,
             linter = Linter(no_plugins=True, inputs=inputs)
         else:
             linter = default_linter()
-    start = time.perf_counter()
+    start = time.process_time()  # CPU time: on a loaded shared machine wall time measures the neighbours
     first = _run(linter, data, path)
     second = _run(linter, data, path)
-    seconds = time.perf_counter() - start
+    seconds = time.process_time() - start
     if json.dumps(first, sort_keys=True) != json.dumps(second, sort_keys=True):
         raise PropertyFailure("the same input gave different diagnostics on a second run:\n"
                               f"{_diff(first, second)}")
