@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import yaml
+import yaml.reader
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from .errors import CellError
@@ -59,7 +60,11 @@ def read_cell_text(text: str, path: str | None) -> Located:
     deep = nesting_problem(text)
     if deep:
         raise CellError(f"the YAML is {deep[0]}; a cell description is far flatter", path=path, line=deep[1])
-    loader = yaml.SafeLoader(text)
+    try:
+        loader = yaml.SafeLoader(text)  # the reader checks the characters here (NUL and control characters)
+    except yaml.reader.ReaderError as exc:
+        raise CellError(f"invalid YAML: character {exc.character:#06x} is not allowed in YAML text", path=path,
+                        line=text.count("\n", 0, exc.position) + 1) from None
     try:
         node = loader.get_single_node()
         if node is None:
