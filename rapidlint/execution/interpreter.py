@@ -88,6 +88,8 @@ VALUES_PER_STEP = 100
 #: Moves simulated per run (each costs milliseconds of kinematics and collision checks); a real production cycle
 #: has a few hundred, an endless motion loop used to run 12 000 (18 s, 400 MB) before the time budget ended it.
 DEFAULT_MAX_MOVES = 1_000
+#: The largest magnitude of RAPID's num (see RL276): larger literals are not simulated.
+NUM_MAX = 3.40282347e38
 
 #: Instruction categories of the catalog whose instructions are simulated as no-ops with one note each.
 NO_OP_CATEGORIES = frozenset({"file", "socket", "rawbytes", "comm", "sensor"})
@@ -829,6 +831,13 @@ class Interpreter:
         except RapidError as err:
             if err.name != "TYPE":
                 raise
+            if getattr(err, "out_of_range", False):
+                # RL276 reports the number; the data holds no value, so statements using it are skipped rather
+                # than run with a default the program never wrote (a zero quaternion, a target at the origin)
+                self.note("invalid", f"init {decl.name.text}", f"initial value of {decl.name.text}: {err.message}; "
+                          "statements using it are not simulated", decl, frame)
+                var.value = Opaque(decl.type.text.lower())
+                return
             self.note("invalid", f"init {decl.name.text}",
                       f"initial value of {decl.name.text}: {err.message}; it starts with its type's default",
                       decl, frame)
@@ -924,6 +933,10 @@ class Interpreter:
         return self.io_read(v, node, frame) if type(v) is Signal else v
 
     def _e_num(self, e: ast.NumLit, frame: Frame) -> float:
+        if not -NUM_MAX <= e.value <= NUM_MAX:  # RL276 reports it; it must not reach the geometry
+            err = RapidError("TYPE", f"{e.text} is beyond the range of num")
+            err.out_of_range = True  # type: ignore[attr-defined]
+            raise err
         return e.value
 
     def _e_str(self, e: ast.StrLit, frame: Frame) -> str:

@@ -351,6 +351,8 @@ def _describe(value: Any) -> str:
         return "an aggregate"
     if isinstance(value, Signal):
         return f"signal {value.name}"
+    if isinstance(value, Opaque):
+        return f"{value.type_name} data without a value the simulation knows"
     return f"a {type(value).__name__}"
 
 

@@ -3,6 +3,7 @@ import math
 from pydantic import BaseModel, Field
 
 from rapidlint.diagnostics import Severity, Tier
+from rapidlint.rules.semantic.rl276_number_out_of_range import out_of_num_range
 from rapidlint.rules.base import Rule, Violation, replace
 from rapidlint.semantic.types import task_types
 from rapidlint.semantic.values import format_num, literal_number
@@ -62,6 +63,8 @@ class NonUnitQuaternion(Rule):
             q = [literal_number(item) for item in site.node.items]
             if len(q) != 4 or any(v is None for v in q):
                 continue
+            if any(out_of_num_range(v) for v in q):
+                continue  # RL276 reports the number; a norm of "inf" says nothing more
             norm = math.sqrt(sum(v * v for v in q))
             text = "[" + ",".join(format_num(v) for v in q) + "]"
             if norm == 0:

@@ -1,3 +1,5 @@
+import math
+
 from rapidlint.diagnostics import Severity, Tier
 from rapidlint.rules.base import Rule, Violation
 from rapidlint.semantic.types import task_types
@@ -40,7 +42,7 @@ class ConfdataNotInteger(Rule):
         for site in types.aggregates_of(ctx.file, "confdata"):
             for name, item in zip(names, site.node.items):
                 v = literal_number(item)
-                if v is not None and v != int(v):
+                if v is not None and math.isfinite(v) and v != int(v):  # a non-finite value is RL276's
                     yield Violation(f"confdata {name} is {format_num(v)}, not a whole number", item.span,
                                     hint="cf1/cf4/cf6 are axis quadrants (floor of angle/90°: 0, 1, -1 …) and cfx a "
                                          "configuration number 0..7; all integers")

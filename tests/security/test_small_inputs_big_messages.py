@@ -1,0 +1,97 @@
+"""Issue #14, section 4: non-finite numbers are one data error, never geometry; undeclared array sizes and other
+odd inputs give one clear message, never an internal error."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from rapidlint.config import glob_match
+from rapidlint.engine import Linter
+
+REPO = Path(__file__).resolve().parents[2]
+E = "[9E9,9E9,9E9,9E9,9E9,9E9]"
+
+
+@pytest.fixture(scope="module")
+def exec_linter():
+    pytest.importorskip("numpy")
+    from rapidlint.cell import load_cell
+
+    return Linter(no_plugins=True, inputs={"cell": load_cell(REPO / "fixtures" / "cells" / "seed_pick_place.yaml")})
+
+
+def _findings(report):
+    return [(d.code, d.severity.value, d.message) for d in report.diagnostics if d.code != "RL002"]
+
+
+def test_huge_quaternion_component_is_one_number_error_not_norm_inf(exec_linter):
+    src = (f"MODULE m\n  CONST robtarget p10 := [[500,0,400],[1,0,1E308,0],[0,0,0,0],{E}];\n  PROC main()\n"
+           "    MoveJ p10,v100,fine,tool0;\n  ENDPROC\nENDMODULE\n")
+    found = _findings(exec_linter.lint_source(src, "a.mod"))
+    assert [c for c, _, _ in found if c == "RL276"] == ["RL276"], found
+    assert not any(c in ("RL270", "RL001", "RL395") for c, _, _ in found), found
+    assert not any("inf" in m.split() or len(m) > 400 for _, _, m in found), found
+
+
+def test_target_at_minus_1e308_never_reaches_the_geometry(exec_linter):
+    src = (f"MODULE m\n  CONST robtarget p10 := [[500,-1E308,400],[0,0,1,0],[0,0,0,0],{E}];\n  PROC main()\n"
+           f"    MoveJ p10,v100,fine,tool0;\n    MoveL [[500,-1E308,400],[0,0,1,0],[0,0,0,0],{E}],v100,fine,tool0;\n"
+           "  ENDPROC\nENDMODULE\n")
+    found = _findings(exec_linter.lint_source(src, "a.mod"))
+    assert {c for c, _, _ in found} <= {"RL276", "RL390"}, found
+    assert not any("out of reach" in m or " inf " in f" {m} " for _, _, m in found), found
+
+
+def test_confdata_of_infinity_is_not_a_rule_crash():
+    src = f"MODULE m\n  CONST robtarget p10 := [[500,0,400],[1,0,0,0],[0,0,0,9E999],{E}];\nENDMODULE\n"
+    found = _findings(Linter(no_plugins=True).lint_source(src, "a.mod"))
+    assert ("RL276", "error") in {(c, s) for c, s, _ in found} and "RL001" not in {c for c, _, _ in found}, found
+
+
+def test_array_size_from_an_undeclared_name_is_one_semantic_error(exec_linter):
+    src = "MODULE m\n  VAR num a{N};\n  PROC main()\n    a{1} := 1;\n  ENDPROC\nENDMODULE\n"
+    report = exec_linter.lint_source(src, "a.mod")
+    found = _findings(report)
+    assert [c for c, s, _ in found if s == "error"] == ["RL202"], found
+    assert report.exit_code() == 1
+
+
+def test_reversed_range_in_a_glob_matches_nothing():
+    assert glob_match("[z-a].mod", "b.mod") is False
+    assert glob_match("[a-z].mod", "b.mod") is True
+
+
+def test_linear_time_glob():
+    import time
+
+    t0 = time.process_time()
+    assert not glob_match("*a" * 25 + "*b", "a" * 30)
+    assert not glob_match("**/" * 20 + "*a" * 20 + "*b", "x/" * 20 + "a" * 60)
+    assert time.process_time() - t0 < 1.0  # 14.5 s (and worse for longer names) with the translated regex
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("robot:\n  model: " + "9" * 5000 + "\n", "digits"),
+    ("robot:\n  model: a\x00b\n", "not allowed"),
+    ("robot: " + "[" * 20_000 + "]" * 20_000 + "\n", "levels deep"),
+    ("a: &x " + "y" * 1_000_000 + "\nb: [" + ", ".join(["*x"] * 3000) + "]\n", "characters"),
+])
+def test_cell_text_problems_are_located_errors(text, expected):
+    from rapidlint.cell import CellError, parse_cell
+
+    with pytest.raises(CellError) as info:
+        parse_cell(text, "cell.yaml")
+    message = str(info.value)
+    assert message.startswith("cell.yaml") and expected in message and len(message) < 500, message[:300]
+
+
+def test_deep_toml_configuration_is_a_located_config_error(tmp_path):
+    from rapidlint.config import load_config
+    from rapidlint.errors import ConfigError
+
+    (tmp_path / "rapidlint.toml").write_text("select = " + "[" * 20_000 + "]" * 20_000 + "\n")
+    with pytest.raises(ConfigError) as info:
+        load_config(tmp_path / "rapidlint.toml")
+    assert "levels deep" in str(info.value) and ":1:" in str(info.value)
