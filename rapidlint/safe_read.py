@@ -118,12 +118,13 @@ def problem(path: str | Path, what: str = "path", *, base: Path | None = None,
     return None
 
 
-def read_bytes(path: str | Path, *, limit: int = MAX_FILE_BYTES, what: str | None = None) -> bytes:
+def read_bytes(path: str | Path, *, limit: int | None = None, what: str | None = None) -> bytes:
     """The bytes of a regular file under every active root, at most ``limit`` of them.
 
     Raises :class:`UnsafePath` (an :class:`OSError`) for a refused path, and the usual :class:`OSError`\\ s
     (``FileNotFoundError``, ``PermissionError``, ``IsADirectoryError``) for a file that cannot be opened.
     """
+    limit = MAX_FILE_BYTES if limit is None else limit
     shown = what or os.fspath(path)
     resolved = check(path, shown)
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0) | getattr(os, "O_CLOEXEC", 0)
@@ -151,7 +152,7 @@ def read_bytes(path: str | Path, *, limit: int = MAX_FILE_BYTES, what: str | Non
         os.close(fd)
 
 
-def read_text(path: str | Path, *, encoding: str = "utf-8", errors: str = "strict", limit: int = MAX_FILE_BYTES,
+def read_text(path: str | Path, *, encoding: str = "utf-8", errors: str = "strict", limit: int | None = None,
               what: str | None = None) -> str:
     """:func:`read_bytes` decoded (``UnicodeDecodeError`` for undecodable text, as :meth:`Path.read_text`)."""
     return read_bytes(path, limit=limit, what=what).decode(encoding, errors)
