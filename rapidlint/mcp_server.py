@@ -377,7 +377,7 @@ class RapidlintTools:
             raise _tool_error(exc) from None
         if capture is not None:
             capture["session"] = box.get("session")
-            with _cwd(self.root):
+            with _CWD.at(self.root):
                 first = target.relative_to(self.root).as_posix() or "." if target is not None else None
                 capture["fail_on"] = linter.resolver.for_path(first).fail_on
         return report

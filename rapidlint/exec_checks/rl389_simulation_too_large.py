@@ -28,7 +28,7 @@ class SimulationTooLarge(SimulationRule):
     bulk data in a file the program reads in parts.
     """
 
-    code = "RL399"
+    code = "RL389"
     name = "simulation-too-large"
     severity = Severity.warning
     summary = "Simulation stopped: an array larger than it holds (1 000 000 values), or past 1 000 moves"
