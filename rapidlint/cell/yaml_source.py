@@ -60,6 +60,11 @@ def read_cell_text(text: str, path: str | None) -> Located:
     deep = nesting_problem(text)
     if deep:
         raise CellError(f"the YAML is {deep[0]}; a cell description is far flatter", path=path, line=deep[1])
+    lines_count = text.count("\n")
+    if lines_count > MAX_LINES:  # refused in milliseconds, before PyYAML spends seconds composing it
+        raise CellError(f"the cell description has {lines_count:,} lines; rapidlint reads cells of at most "
+                        f"{MAX_LINES:,} (a cell has hundreds: is a scene generated box by box?)", path=path,
+                        line=MAX_LINES + 1)
     try:
         loader = yaml.SafeLoader(text)  # the reader checks the characters here (NUL and control characters)
     except yaml.reader.ReaderError as exc:
@@ -107,6 +112,7 @@ def read_json_text(text: str, path: str | None) -> Located:
 
 MAX_VALUES = 100_000  # a real cell has hundreds; aliases that expand beyond this are an alias bomb
 MAX_CHARS = 5_000_000  # characters of all scalars once aliases are expanded
+MAX_LINES = 50_000  # the seed cell has 200; 20 000 scene boxes written out are 80 000
 _CHARS = ("<chars>",)  # the running character count, kept in the lines table (never a real key path)
 _INT_TAG = "tag:yaml.org,2002:int"
 _FLOAT_TAG = "tag:yaml.org,2002:float"
@@ -127,8 +133,8 @@ def _index(node: Node, here: Path_, lines: dict[Path_, int], problems: list[Cell
             problems.append(CellError(f"a number of {len(node.value)} digits; write it with an exponent (1E300)",
                                       path=path, line=node.start_mark.line + 1, key=dotted(here)))
     if len(lines) > MAX_VALUES:
-        raise CellError(f"YAML aliases expand to more than {MAX_VALUES:,} values; a cell description is far "
-                        "smaller (repeated `*alias` references?)", path=path, line=node.start_mark.line + 1,
+        raise CellError(f"the cell holds more than {MAX_VALUES:,} values (with `*alias` references expanded); a "
+                        "cell description holds hundreds", path=path, line=node.start_mark.line + 1,
                         key=dotted(here))
     if isinstance(node, (MappingNode, SequenceNode)):
         # An alias may point at a node that contains it (`loop: &a [*a]`): a cycle, never a cell value.

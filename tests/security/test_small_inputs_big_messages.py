@@ -95,3 +95,18 @@ def test_deep_toml_configuration_is_a_located_config_error(tmp_path):
     with pytest.raises(ConfigError) as info:
         load_config(tmp_path / "rapidlint.toml")
     assert "levels deep" in str(info.value) and ":1:" in str(info.value)
+
+
+def test_a_20000_box_scene_is_refused_at_once_with_the_right_message():
+    import time
+
+    from rapidlint.cell import CellError, parse_cell
+
+    cell = (REPO / "fixtures" / "cells" / "seed_pick_place.yaml").read_text()
+    boxes = "".join(f"  - name: b{i}\n    role: obstacle\n    size: [10, 10, 10]\n    pose: {{pos: [{i}, 3000, 0]}}\n"
+                    for i in range(20_000))
+    t0 = time.process_time()
+    with pytest.raises(CellError) as info:
+        parse_cell(cell.replace("scene:\n", "scene:\n" + boxes, 1), "big.yaml")
+    assert time.process_time() - t0 < 5  # 22 s before, ending in a message about aliases the file does not have
+    assert "alias" not in str(info.value) and "lines" in str(info.value) and str(info.value).startswith("big.yaml:")
