@@ -143,6 +143,9 @@ class LimitCase:
     note: str = ""
     #: at most this many findings of any one code (rules cap what they report per file)
     max_per_code: int | None = None
+    #: the stated bound bench/limits.py checks at full size: CPU seconds of the lint call, MB added to the process
+    bound_s: float | None = None
+    bound_mb: float | None = None
 
 
 MB = 1_000_000
@@ -173,26 +176,29 @@ EXEC_CASES: tuple[LimitCase, ...] = (
     LimitCase("ERROR handler RETRY forever", lambda n: RETRY_LOOP, 1, 1, "", ("RL391",), needs_cell=True),
     LimitCase("FOR 1 TO 1E9", lambda n: HUGE_FOR, 1, 1, "", ("RL391",), needs_cell=True),
     LimitCase("WaitUntil that never holds", lambda n: WAIT_FOREVER, 1, 1, "", ("RL397",), needs_cell=True),
-    LimitCase("endless motion cycle", lambda n: MOTION_LOOP, 1, 1, "", ("RL389",), needs_cell=True,
+    LimitCase("endless motion cycle", lambda n: MOTION_LOOP, 1, 1, "", ("RL389",),
+              needs_cell=True, bound_s=15, bound_mb=200,
               note="stops after 1 000 moves (issue #14; it ran 12 000 moves to the 3 600 s simulated-time budget)"),
     # issue #14: work on data counts in the step budget, arrays past the simulation's size are refused
-    LimitCase("empty FOR 1 TO 1E9", lambda n: EMPTY_FOR, 1, 1, "", ("RL391",), needs_cell=True),
+    LimitCase("empty FOR 1 TO 1E9", lambda n: EMPTY_FOR, 1, 1, "", ("RL391",),
+              needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("VAR num a{100000000}", lambda n: huge_array("VAR num a{100000000}"), 1, 1, "", ("RL389",),
-              needs_cell=True),
+              needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("VAR num a{10000,10000,100}", lambda n: huge_array("VAR num a{10000,10000,100}"), 1, 1, "",
-              ("RL389",), needs_cell=True),
-    LimitCase("VAR num a{1E308}", lambda n: huge_array("VAR num a{1E308}"), 1, 1, "", ("RL389",), needs_cell=True),
+              ("RL389",), needs_cell=True, bound_s=1, bound_mb=50),
+    LimitCase("VAR num a{1E308}", lambda n: huge_array("VAR num a{1E308}"), 1, 1, "", ("RL389",),
+              needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("VAR robtarget a{5000000}", lambda n: huge_array("VAR robtarget a{5000000}"), 1, 1, "", ("RL389",),
-              needs_cell=True),
-    LimitCase("PERS num a{1E9}, a{2} := 0", huge_pers, 1, 1, "", ("RL389",), needs_cell=True),
+              needs_cell=True, bound_s=1, bound_mb=50),
+    LimitCase("PERS num a{1E9}, a{2} := 0", huge_pers, 1, 1, "", ("RL389",), needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("b := a in a loop", lambda n: array_work("copy", n), 100_000, 1_000_000, "elements", ("RL391",),
-              needs_cell=True),
+              needs_cell=True, bound_s=10, bound_mb=300),
     LimitCase("array IN argument in a loop", lambda n: array_work("argument", n), 100_000, 1_000_000, "elements",
-              ("RL391",), needs_cell=True),
+              ("RL391",), needs_cell=True, bound_s=10, bound_mb=300),
     LimitCase("routine-local array, called in a loop", lambda n: array_work("local", n), 100_000, 1_000_000,
-              "elements", ("RL391",), needs_cell=True),
+              "elements", ("RL391",), needs_cell=True, bound_s=10, bound_mb=300),
     LimitCase("ValToStr of an array in a loop", lambda n: array_work("valtostr", n), 100_000, 1_000_000,
-              "elements", ("RL391",), needs_cell=True),
+              "elements", ("RL391",), needs_cell=True, bound_s=10, bound_mb=300),
     LimitCase("recursion with a local array", lambda n: array_work("recursion", n), 100_000, 1_000_000,
-              "elements", ("RL391",), needs_cell=True),
+              "elements", ("RL391",), needs_cell=True, bound_s=10, bound_mb=300),
 )
