@@ -813,7 +813,19 @@ class Interpreter:
         return var
 
     def _init_var(self, var: Var, decl: ast.DataDecl, frame: Frame) -> None:
-        dims = self._dims(decl, frame)
+        try:
+            dims = self._dims(decl, frame)
+        except (Unsupported, RapidError) as problem:
+            if isinstance(problem, RapidError) and problem.name != "TYPE":
+                raise
+            # An array size the simulation cannot evaluate (`VAR num a{N};` with N undeclared: RL202 reports it):
+            # the data has no value, so statements using it are skipped — not a crash of the whole simulation.
+            self.note("unsupported" if isinstance(problem, Unsupported) else "invalid", f"dims {decl.name.text}",
+                      f"the size of {decl.name.text}: {problem.message}; statements using it are not simulated",
+                      decl, frame)
+            var.dims = ()
+            var.value = Opaque(decl.type.text.lower())
+            return
         var.dims = dims
         try:
             if decl.init is None:
@@ -1221,7 +1233,7 @@ class Interpreter:
         count = 1.0
         for s in sizes:
             if not math.isfinite(s) or s < 1 or s != int(s):
-                raise RapidError("ERR_OUTOFBND", f"{shown}: an array size must be a whole number from 1 up")
+                raise RapidError("TYPE", f"{shown}: an array size must be a whole number from 1 up")
             count *= s
         per = _leaves(self.types.default(decl.type.text)) if count <= MAX_ARRAY_VALUES else 1
         if count * per > MAX_ARRAY_VALUES:

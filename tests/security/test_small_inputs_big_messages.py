@@ -50,8 +50,11 @@ def test_confdata_of_infinity_is_not_a_rule_crash():
     assert ("RL276", "error") in {(c, s) for c, s, _ in found} and "RL001" not in {c for c, _, _ in found}, found
 
 
-def test_array_size_from_an_undeclared_name_is_one_semantic_error(exec_linter):
-    src = "MODULE m\n  VAR num a{N};\n  PROC main()\n    a{1} := 1;\n  ENDPROC\nENDMODULE\n"
+@pytest.mark.parametrize("where", ["module", "routine"])
+def test_array_size_from_an_undeclared_name_is_one_semantic_error(exec_linter, where):
+    decl = "    VAR num a{N};\n"  # in a routine, this crashed the simulation: RL001, exit 2
+    src = ("MODULE m\n" + (decl if where == "module" else "") + "  PROC main()\n" + (decl if where == "routine" else "")
+           + "    a{1} := 1;\n  ENDPROC\nENDMODULE\n")
     report = exec_linter.lint_source(src, "a.mod")
     found = _findings(report)
     assert [c for c, s, _ in found if s == "error"] == ["RL202"], found
