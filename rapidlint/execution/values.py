@@ -258,7 +258,12 @@ class TypeSystem:
             n = 1
             for d in dims:
                 n *= d
-            return Array(type_name.lower(), dims, [self.default(type_name) for _ in range(n)])
+            if n <= 0:
+                return Array(type_name.lower(), dims, [])
+            first = self.default(type_name)
+            if isinstance(first, (float, bool, str)):  # immutable: one value shared by every element
+                return Array(type_name.lower(), dims, [first] * n)
+            return Array(type_name.lower(), dims, [first] + [self.default(type_name) for _ in range(n - 1)])
         t = self.base(type_name)
         if t in NUMERIC_BASES:
             return 0.0
