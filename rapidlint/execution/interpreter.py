@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from rapidlint import call_budget
 from rapidlint.errors import RapidlintError
 from rapidlint.execution import builtins as builtin_functions
 from rapidlint.execution.arguments import BoundArgs
@@ -77,6 +78,18 @@ DEFAULT_TIME_BUDGET_S = 3600.0
 DEFAULT_MAX_DEPTH = 100
 #: Statements in a row without simulated time passing (no move, no wait) after which the run counts as a busy loop.
 DEFAULT_BUSY_STEPS = 50_000
+#: The most values (numbers, bools, strings: a num is one, a robtarget 17) one array may hold in the simulation.
+#: A RobotWare task's program memory holds a few MB of data, so a real program stays far below (the corpus's
+#: largest array has 2 000 values); a larger declaration ends the run as ``too-large`` instead of allocating it.
+MAX_ARRAY_VALUES = 1_000_000
+#: Array values created or copied (a declaration's default, an assignment, an IN argument) per statement of the
+#: step budget: copying a 1 000 000-value array costs as much as 10 000 statements, so loops of copies end too.
+VALUES_PER_STEP = 100
+#: Moves simulated per run (each costs milliseconds of kinematics and collision checks); a real production cycle
+#: has a few hundred, an endless motion loop used to run 12 000 (18 s, 400 MB) before the time budget ended it.
+DEFAULT_MAX_MOVES = 1_000
+#: The largest magnitude of RAPID's num (see RL276): larger literals are not simulated.
+NUM_MAX = 3.40282347e38
 
 #: Instruction categories of the catalog whose instructions are simulated as no-ops with one note each.
 NO_OP_CATEGORIES = frozenset({"file", "socket", "rawbytes", "comm", "sensor"})
@@ -171,7 +184,7 @@ class Interpreter:
 
     def __init__(self, files: list["ParsedFile"], cell: Any, robot: Any, catalog: Any, entry: str = "main", *,
                  step_budget: int = DEFAULT_STEP_BUDGET, time_budget_s: float = DEFAULT_TIME_BUDGET_S,
-                 max_depth: int = DEFAULT_MAX_DEPTH):
+                 max_depth: int = DEFAULT_MAX_DEPTH, max_moves: int = DEFAULT_MAX_MOVES):
         from rapidlint.execution.moves import RobotMotion
 
         self.files = files
@@ -181,6 +194,7 @@ class Interpreter:
         self.step_budget = step_budget
         self.time_budget_s = time_budget_s
         self.max_depth = max_depth
+        self.max_moves = max_moves
         self.trace = Trace(cell=cell, robot=robot, entry=entry,
                            initial_joints=tuple(float(j) for j in cell.robot.initial_joints),
                            step_budget=step_budget, time_budget_s=time_budget_s)
@@ -435,6 +449,7 @@ class Interpreter:
         dims = None
         if p.dims and isinstance(value, Array):
             dims = value.dims
+        self.charge(value)
         coerced = self.types.coerce(value, p.type.text, dims) if not isinstance(value, Opaque) else value
         return Var(p.name.text, p.type.text.lower(), "IN", copy_value(coerced) if coerced is value else coerced)
 
@@ -534,6 +549,8 @@ class Interpreter:
 
     def exec_stmt(self, st: ast.Stmt, frame: Frame) -> None:
         self.steps += 1
+        if not self.steps & 1023:
+            call_budget.poll()  # a cancelled MCP request or a call past its budget stops here
         if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
             self._current = (st, frame)
             self._out_of_steps()
@@ -586,6 +603,7 @@ class Interpreter:
                 value = self.types.coerce(value, old.rtype.name)
             elif isinstance(old, Array):
                 value = self.types.coerce(value, old.elem_type, old.dims)
+        self.charge(value)
         slot.set(copy_value(value))
 
     def _slot_type(self, target: ast.Expr, frame: Frame) -> str | None:
@@ -682,7 +700,13 @@ class Interpreter:
             # The manual's test: the counter lies between the start and end values (either order), inclusive.
             while lo <= i <= hi:
                 var.value = i
+                self.steps += 1  # each iteration counts, so an empty FOR to 1E9 still ends
+                if not self.steps & 1023:
+                    call_budget.poll()
                 self.exec_block(st.body, frame)
+                if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
+                    self._current = (st, frame)
+                    self._out_of_steps()
                 i = var.value + step
         finally:
             if saved is None:
@@ -789,7 +813,19 @@ class Interpreter:
         return var
 
     def _init_var(self, var: Var, decl: ast.DataDecl, frame: Frame) -> None:
-        dims = tuple(int(self.as_num(self.eval(d, frame), d)) for d in decl.dims)
+        try:
+            dims = self._dims(decl, frame)
+        except (Unsupported, RapidError) as problem:
+            if isinstance(problem, RapidError) and problem.name != "TYPE":
+                raise
+            # An array size the simulation cannot evaluate (`VAR num a{N};` with N undeclared: RL202 reports it):
+            # the data has no value, so statements using it are skipped — not a crash of the whole simulation.
+            self.note("unsupported" if isinstance(problem, Unsupported) else "invalid", f"dims {decl.name.text}",
+                      f"the size of {decl.name.text}: {problem.message}; statements using it are not simulated",
+                      decl, frame)
+            var.dims = ()
+            var.value = Opaque(decl.type.text.lower())
+            return
         var.dims = dims
         try:
             if decl.init is None:
@@ -807,6 +843,13 @@ class Interpreter:
         except RapidError as err:
             if err.name != "TYPE":
                 raise
+            if getattr(err, "out_of_range", False):
+                # RL276 reports the number; the data holds no value, so statements using it are skipped rather
+                # than run with a default the program never wrote (a zero quaternion, a target at the origin)
+                self.note("invalid", f"init {decl.name.text}", f"initial value of {decl.name.text}: {err.message}; "
+                          "statements using it are not simulated", decl, frame)
+                var.value = Opaque(decl.type.text.lower())
+                return
             self.note("invalid", f"init {decl.name.text}",
                       f"initial value of {decl.name.text}: {err.message}; it starts with its type's default",
                       decl, frame)
@@ -902,6 +945,10 @@ class Interpreter:
         return self.io_read(v, node, frame) if type(v) is Signal else v
 
     def _e_num(self, e: ast.NumLit, frame: Frame) -> float:
+        if not -NUM_MAX <= e.value <= NUM_MAX:  # RL276 reports it; it must not reach the geometry
+            err = RapidError("TYPE", f"{e.text} is beyond the range of num")
+            err.out_of_range = True  # type: ignore[attr-defined]
+            raise err
         return e.value
 
     def _e_str(self, e: ast.StrLit, frame: Frame) -> str:
@@ -1167,7 +1214,34 @@ class Interpreter:
     # -------------------------------------------------------------------------------------------- helpers
 
     def copy(self, v: Any) -> Any:
+        self.charge(v)
         return copy_value(v)
+
+    def charge(self, v: Any) -> None:
+        """Count copying ``v`` in the step budget (:data:`VALUES_PER_STEP`); only arrays cost anything."""
+        if type(v) is Array and len(v.items) >= VALUES_PER_STEP:
+            self.steps += len(v.items) * _leaves(v.items[0]) // VALUES_PER_STEP
+            if self.steps > self.step_budget or self.steps - self._progress_step > self.busy_steps:
+                self._out_of_steps()
+
+    def _dims(self, decl: ast.DataDecl, frame: Frame) -> tuple[int, ...]:
+        """The declared array shape; one the simulation cannot hold ends the run as ``too-large``."""
+        sizes = [self.as_num(self.eval(d, frame), d) for d in decl.dims]
+        if not sizes:
+            return ()
+        shown = f"{decl.name.text}{{{', '.join(builtin_functions.format_num(s) for s in sizes)}}}"
+        count = 1.0
+        for s in sizes:
+            if not math.isfinite(s) or s < 1 or s != int(s):
+                raise RapidError("TYPE", f"{shown}: an array size must be a whole number from 1 up")
+            count *= s
+        per = _leaves(self.types.default(decl.type.text)) if count <= MAX_ARRAY_VALUES else 1
+        if count * per > MAX_ARRAY_VALUES:
+            raise BudgetExceeded(Termination.too_large,
+                                 f"{shown} would hold {_count_text(count * per)} values; the simulation holds "
+                                 f"arrays of at most {MAX_ARRAY_VALUES} values")
+        self.steps += int(count * per) // VALUES_PER_STEP  # creating the elements is work like copying them
+        return tuple(int(s) for s in sizes)
 
     def make_pos(self, p) -> Record:
         return Record(self.types.record_type("pos"), [float(p[0]), float(p[1]), float(p[2])])
@@ -1187,17 +1261,38 @@ class Interpreter:
             raise RapidError("ERR_ARGVALERR", f"{what}: a zero quaternion")
         return tuple(c / n for c in q)
 
-    def value_text(self, v: Any) -> str:
+    def value_text(self, v: Any, limit: int = 1000) -> str:
+        """RAPID's text of a value (ValToStr, TPWrite), cut after ``limit`` characters: a RAPID string holds 80,
+        and an array of a million elements must not become a string of megabytes."""
+        out: list[str] = []
+        size = 0
+        for piece in self._text_pieces(v):
+            out.append(piece)
+            size += len(piece)
+            if size >= limit:
+                break
+        self.steps += len(out) // 10  # formatting is work: a loop of ValToStr on a big array ends like a busy loop
+        return "".join(out)[:limit]
+
+    def _text_pieces(self, v: Any):
+        if isinstance(v, (Record, Array)):
+            items = v.values if isinstance(v, Record) else v.items
+            yield "["
+            for i, x in enumerate(items):
+                if i:
+                    yield ","
+                yield from self._text_pieces(x)
+            yield "]"
+        else:
+            yield self._atom_text(v)
+
+    def _atom_text(self, v: Any) -> str:
         if isinstance(v, bool):
             return "TRUE" if v else "FALSE"
         if isinstance(v, float):
             return builtin_functions.format_num(v)
         if isinstance(v, str):
             return '"' + v + '"'
-        if isinstance(v, Record):
-            return "[" + ",".join(self.value_text(x) for x in v.values) + "]"
-        if isinstance(v, Array):
-            return "[" + ",".join(self.value_text(x) for x in v.items) + "]"
         if isinstance(v, Signal):
             return v.name
         return ""
@@ -1210,6 +1305,19 @@ class Interpreter:
         if st.get("running"):
             total += self.now - st.get("since", self.now)
         return total
+
+
+def _count_text(n: float) -> str:
+    return f"{n:.0f}" if n < 1e15 else f"about {n:.1e}"
+
+
+def _leaves(v: Any) -> int:
+    """How many atomic values (numbers, bools, strings …) ``v`` holds: a num 1, a pos 3, a robtarget 17."""
+    if type(v) is Record:
+        return sum(_leaves(x) for x in v.values)
+    if type(v) is Array:
+        return len(v.items) * _leaves(v.items[0]) if v.items else 0
+    return 1
 
 
 def _label_index(stmts: list[ast.Stmt], label: str) -> int | None:
@@ -1300,7 +1408,8 @@ def robot_model_for(cell: Any) -> Any:
 
 def simulate_files(files: list["ParsedFile"], cell: Any, *, entry: str = "main", catalog: Any = None,
                    robot: Any = None, step_budget: int = DEFAULT_STEP_BUDGET,
-                   time_budget_s: float = DEFAULT_TIME_BUDGET_S, max_depth: int = DEFAULT_MAX_DEPTH) -> Trace:
+                   time_budget_s: float = DEFAULT_TIME_BUDGET_S, max_depth: int = DEFAULT_MAX_DEPTH,
+                   max_moves: int = DEFAULT_MAX_MOVES) -> Trace:
     """Simulate the task made of ``files`` in ``cell`` from PROC ``entry``."""
     if cell is None:
         raise SimulationError("the execution tier needs a cell description (--cell CELL.yaml)")
@@ -1311,7 +1420,7 @@ def simulate_files(files: list["ParsedFile"], cell: Any, *, entry: str = "main",
     if robot is None:
         robot = robot_model_for(cell)
     ip = Interpreter(files, cell, robot, catalog, entry, step_budget=step_budget, time_budget_s=time_budget_s,
-                     max_depth=max_depth)
+                     max_depth=max_depth, max_moves=max_moves)
     return ip.run()
 
 
