@@ -59,6 +59,15 @@ FOREIGN_OPERATORS = {
     "&&": ("AND", "AND", "RAPID's logical and is the keyword `AND`"),
     "||": ("OR", "OR", "RAPID's logical or is the keyword `OR`"),
 }
+FOREIGN_KEYWORDS = {
+    "ELSIF": "ELSEIF", "ELIF": "ELSEIF", "ELSE_IF": "ELSEIF", "ELSEIF_": "ELSEIF",
+    "END_IF": "ENDIF", "END_FOR": "ENDFOR", "END_WHILE": "ENDWHILE", "END_TEST": "ENDTEST", "END_CASE": "ENDTEST",
+    "END_PROC": "ENDPROC", "END_FUNC": "ENDFUNC", "END_TRAP": "ENDTRAP", "END_MODULE": "ENDMODULE",
+    "END_RECORD": "ENDRECORD", "ENDFUNCTION": "ENDFUNC", "END_FUNCTION": "ENDFUNC", "ENDPROCEDURE": "ENDPROC",
+    "END_PROCEDURE": "ENDPROC",
+}
+FOREIGN_KEYWORD_HINT = ("RAPID's keywords are one word: ELSEIF, ENDIF, ENDFOR, ENDWHILE, ENDTEST, ENDPROC, ENDFUNC, "
+                        "ENDTRAP, ENDMODULE")
 FOREIGN_ERROR_WORDS = {"TRY", "CATCH", "ENDTRY", "END_TRY", "FINALLY", "EXCEPT", "THROW"}
 ERROR_HANDLER_HINT = (
     "RAPID has no TRY/CATCH: put an ERROR handler at the end of the routine, before ENDPROC — "
@@ -231,6 +240,16 @@ class _Recovery:
                             ERROR_HANDLER_HINT)
                 i = j
                 continue
+            # END_IF, ELSIF, END_PROC …: keywords of other languages (or RAPID's written apart) that stand where
+            # RAPID's keyword belongs; one finding each, read as the keyword.
+            keyword = self.foreign_keyword(tokens, i) if first_on_line and tok.type == "NAME" else None
+            if keyword is not None:
+                self.report(P.UNEXPECTED_TOKEN, f"`{tok.value}` is not a RAPID keyword: write {keyword}",
+                            tok.start_pos, tok.end_pos, FOREIGN_KEYWORD_HINT,
+                            (tok.start_pos, tok.end_pos, keyword), f"Replace `{tok.value}` with {keyword}")
+                out.append(Tok(keyword, tok.value, tok.start_pos, tok.end_pos))
+                i += 1
+                continue
             # `...` / `…` standing for left-out code: one placeholder token, reported by the template-token rule.
             if (tok.type == "DOT" and i + 2 < n and tokens[i + 1].type == "DOT" and tokens[i + 2].type == "DOT"
                     and tokens[i + 1].start_pos == tok.end_pos and tokens[i + 2].start_pos == tokens[i + 1].end_pos):
@@ -254,6 +273,23 @@ class _Recovery:
             out.append(tok)
             i += 1
         return out
+
+    def foreign_keyword(self, tokens: list[Tok], i: int) -> str | None:
+        """The RAPID keyword that the name at ``tokens[i]`` (first on its line) stands for: `END_IF` alone on its
+        line (a `;` may follow), `ELSIF cond THEN`."""
+        tok = tokens[i]
+        word = FOREIGN_KEYWORDS.get(tok.value.upper())
+        if word is None:
+            return None
+        line = self.line(tok.start_pos)
+        rest = []
+        for t in tokens[i + 1:i + 200]:
+            if self.line(t.start_pos) != line:
+                break
+            rest.append(t.type)
+        if word == "ELSEIF":
+            return word if "THEN" in rest else None
+        return word if rest in ([], ["SEMICOLON"]) else None
 
     def is_call(self, tokens: list[Tok], i: int, routines: set[str]) -> bool:
         """Whether the word at ``tokens[i]`` (TRY, CATCH, …) is a call of a procedure of that name: one the file
@@ -382,10 +418,12 @@ class _Recovery:
         self.item_points: dict[int, Driver] = {0: checkpoint[0]}  # module items' starts (RECORD, ALIAS, data)
         self.params = self.parameter_range(tokens) if chunk.kind == "routine_chunk" else None
         self.param_points: dict[int, Driver] = {}
+        self.commas = None  # (statement start, finding, [(offset, token)]) of the missing commas reported
+        self.end_word(chunk, tokens)
         while i < n:
             tok = tokens[i]
             if self.params is not None and self.params[0] <= i - 1 < self.params[1] and \
-                    tokens[i - 1].type in ("LPAR", "COMMA", "BACKSLASH", "VBAR"):
+                    tokens[i - 1].type in ("LPAR", "COMMA", "BACKSLASH", "VBAR", "SEMICOLON"):
                 self.param_points[i] = driver.copy()
             try:
                 driver.feed(tok)
@@ -428,6 +466,8 @@ class _Recovery:
                     except ParseFailure:
                         return None
                 closer = self.closer_for(failure.expected)
+                if closer is not None and self.open_block(tokens, len(tokens), closer) is None:
+                    closer = None  # LALR state merging offers a closer, but no such block is open
                 if closer is None:
                     end = last.end_pos if last else 0
                     if chunk.kind == "routine_chunk" and {"ENDPROC", "ENDFUNC", "ENDTRAP"} & failure.expected:
@@ -569,9 +609,12 @@ class _Recovery:
                 note(P.MISSING_KEYWORD, f"expected {cand} after {what}", at, at,
                      f"write `{cand}` at the end of the {head} line", (at, at, f" {cand}"), f"Insert {cand}")
             elif cand == "COMMA":
-                note(P.UNEXPECTED_TOKEN, f"expected `,` before {describe(tok)}", at, tok.start_pos,
-                     "arguments are separated by commas (an optional `\\Arg` may follow without one)",
-                     (at, at, ","), "Insert `,`")
+                if not self.more_commas(checkpoint[1], at, tok):
+                    note(P.UNEXPECTED_TOKEN, f"expected `,` before {describe(tok)}", at, tok.start_pos,
+                         "arguments are separated by commas (an optional `\\Arg` may follow without one)",
+                         (at, at, ","), "Insert `,`")
+                    if loud and self.problems:
+                        self.commas = (checkpoint[1], self.problems[-1], [(at, describe(tok))])
             else:
                 opener = self.open_block(tokens, i, cand)
                 where = opener or tok
@@ -596,7 +639,7 @@ class _Recovery:
 
         # a broken parameter: one finding, the parameter becomes a placeholder and the header goes on
         if self.params is not None and self.params[0] < i <= self.params[1]:
-            repaired = self.broken_parameter(tokens, i, failure, note)
+            repaired = self.broken_parameter(tokens, i, failure, note, driver, quiet_until)
             if repaired is not None:
                 return repaired
 
@@ -755,6 +798,27 @@ class _Recovery:
         self.mark_lost(tokens, min(start, i), j)
         return j, self.declaration_stub(tokens, start, j, driver), j
 
+    def more_commas(self, start: int, at: int, tok: Tok) -> bool:
+        """Another comma missing in the statement whose first missing comma was reported: one finding for the
+        statement (`MoveJ p10 v100 fine tool0;`), its fix inserting every comma."""
+        if self.commas is None or self.commas[0] != start or not self.problems or self.problems[-1] is not \
+                self.commas[1]:
+            return False
+        _, problem, places = self.commas
+        places.append((at, describe(tok)))
+        a, b = places[0][0], places[-1][0]
+        text = self.source.text
+        repaired, prev = [], a
+        for offset, _ in places:
+            repaired.append(text[prev:offset] + ",")
+            prev = offset
+        names = [what for _, what in places]
+        problem.message = "expected `,` between the arguments, before " + ", ".join(names[:-1]) + " and " + names[-1]
+        problem.fix = (a, b, "".join(repaired))
+        problem.fix_title = f"Insert {len(places)} commas"
+        problem.span = self.span(problem.span.start, tok.start_pos)
+        return True
+
     # -- units repaired whole: brace blocks, parameters ------------------------------------------------------
     def else_if(self, tokens: list[Tok], opener: Tok, i: int) -> tuple[Tok, Tok] | None:
         """The `ELSE IF` (two words on one line) after ``opener`` and before ``tokens[i]``, if any."""
@@ -830,6 +894,24 @@ class _Recovery:
             return i + 1, probe
         return None
 
+    def end_word(self, chunk: _Chunk, tokens: list[Tok]) -> None:
+        """`END_FUNC`, `END`, `ENDPROCEDURE` … closing a routine: one finding, read as the routine's END keyword."""
+        if chunk.kind != "routine_chunk" or len(tokens) < 3 or tokens[-1].type != "NAME":
+            return
+        last = tokens[-1]
+        word = last.value.upper().replace("_", "")
+        head = next((t for t in tokens[:3] if t.type in ROUTINE_START), None)
+        if head is None or not (word == "END" or (word.startswith("END") and word[3:] in (
+                "PROC", "FUNC", "TRAP", "PROCEDURE", "FUNCTION", "SUB", "ROUTINE"))):
+            return
+        if tokens[-2].type not in SYNC_AFTER and self.line(tokens[-2].end_pos) == self.line(last.start_pos):
+            return
+        end_kw = "END" + head.type
+        self.report(P.UNEXPECTED_TOKEN, f"`{last.value}` does not close a routine in RAPID: write {end_kw}",
+                    last.start_pos, last.end_pos, f"RAPID ends a {head.type} with {end_kw}",
+                    (last.start_pos, last.end_pos, end_kw), f"Replace with {end_kw}")
+        tokens[-1] = Tok(end_kw, last.value, last.start_pos, last.end_pos)
+
     def parameter_range(self, tokens: list[Tok]) -> tuple[int, int] | None:
         """(index of the `(`, index of the `)`) of a PROC/FUNC header's parameter list; without a `)`, the index
         of the first token that cannot be part of the list."""
@@ -844,14 +926,29 @@ class _Recovery:
             t = tokens[m].type
             if t == "RPAR":
                 return k, m
+            if t == "SEMICOLON" and any(x.type == "RPAR" for x in tokens[m + 1:m + 8]
+                                        if self.line(x.start_pos) == self.line(tokens[m].start_pos)):
+                continue  # `(num a; num b)`: a `;` typed for `,` — the list goes on to its `)`
             if t == "SEMICOLON" or (t in LINE_SYNC and t not in ("NAME", "VAR", "PERS", "PLACEHOLDER")):
                 return k, m
         return k, n
 
-    def broken_parameter(self, tokens: list[Tok], i: int, failure: ParseFailure, note):
+    def broken_parameter(self, tokens: list[Tok], i: int, failure: ParseFailure, note, driver: Driver,
+                         quiet_until: int):
         """One bad parameter (`num{*,*} x`) is one finding: it is read as a placeholder and the header goes on,
         so neither the routine's other parameters nor its body are lost."""
         lp, rp = self.params
+        tok = tokens[i]
+        if tok.type == "SEMICOLON" and "COMMA" in failure.expected:
+            probe = driver.copy()
+            try:
+                probe.feed(Tok("COMMA", ",", tok.start_pos, tok.end_pos))
+            except ParseFailure:
+                probe = None
+            if probe is not None:
+                note(P.UNEXPECTED_TOKEN, "parameters are separated by `,`, not `;`", tok.start_pos, tok.end_pos,
+                     "write `,` between the parameters", (tok.start_pos, tok.end_pos, ","), "Replace `;` with `,`")
+                return i + 1, probe, quiet_until
         depth, p = 0, lp + 1
         for m in range(lp + 1, i):
             t = tokens[m].type
@@ -859,22 +956,21 @@ class _Recovery:
                 depth += 1
             elif t == "RBRACE":
                 depth = max(depth - 1, 0)
-            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR"):
+            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR", "SEMICOLON"):
                 p = m + 1
         e = i
-        while e < rp:
+        while e < rp:  # the parameter ends at the next `,` `\\` `|` outside its braces, or at the `)`
             t = tokens[e].type
             if t == "LBRACE":
                 depth += 1
             elif t == "RBRACE":
                 depth = max(depth - 1, 0)
-            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR"):
+            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR", "SEMICOLON"):
                 break
             e += 1
         point = self.param_points.get(p)
         if point is None:
             return None
-        tok = tokens[i]
         a = tokens[p].start_pos if p < e else tok.start_pos
         b = tokens[e - 1].end_pos if p < e else tok.start_pos
         probe = point.copy()
