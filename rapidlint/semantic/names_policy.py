@@ -121,9 +121,12 @@ def name_findings(tctx: "TaskContext") -> NameFindings:
     cell = tctx.inputs.get("cell") if tctx.has("cell") else None
     callees: dict[int, Any] = {}
     unknowns: list[_Unknown] = []
+    # Names written in text that error recovery skipped: their declaration may be there (`VAR num{3} a;` at module
+    # level is skipped, and every use of `a` in the task would otherwise be reported).
+    lost = frozenset().union(*(f.lost_names for f in tctx.task.files if f.problems))
     for ref in refs.unresolved:
-        if ref.damaged and ref.key in ref.file.lost_names:
-            continue  # its declaration may be in the text that error recovery skipped
+        if ref.key in lost:
+            continue
         unknowns.append(_categorise(ref, table, catalog, cell, callees))
     completeness = _completeness(tctx, table, unknowns)
     out = NameFindings(completeness)

@@ -43,7 +43,8 @@ class Ref:
         node: the node holding the name: NameRef, ProcCall, Call, DataDecl/Param/RecordComponent/Routine (types),
             Connect, Goto.
         call: for a name used as an argument, the ProcCall or Call it is an argument of, and ``arg`` the Argument.
-        damaged: the routine lost statements to syntax errors (rules should not report uses in it).
+        damaged: the routine lost text to a syntax error: a rule that judges the use against the routine's
+            declarations checks that the name is not written in the skipped text (``ParsedFile.lost_names``).
     """
 
     name: ast.Name

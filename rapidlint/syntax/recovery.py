@@ -637,6 +637,11 @@ class _Recovery:
                          f"line {self.line(tok.start_pos)}", where.start_pos, where.end_pos, hint)
             return i + 1, probe, max(quiet_until, i + 1) if cand not in ("SEMICOLON",) else quiet_until
 
+        # `VAR num{3} a;`: the dimensions before the name — one finding, read in RAPID's order
+        reordered = self.dims_before_name(tokens, i, checkpoint, note)
+        if reordered is not None:
+            return reordered[0], reordered[1], quiet_until
+
         # a broken parameter: one finding, the parameter becomes a placeholder and the header goes on
         if self.params is not None and self.params[0] < i <= self.params[1]:
             repaired = self.broken_parameter(tokens, i, failure, note, driver, quiet_until)
@@ -701,8 +706,23 @@ class _Recovery:
             hint = "RAPID closes blocks with ENDIF, ENDFOR, ENDWHILE, ENDTEST, ENDPROC, ENDFUNC, ENDTRAP"
         elif tok.type == "LBRACE" or tok.type == "RBRACE":
             hint = "RAPID blocks are not written with braces: use IF … THEN … ENDIF, WHILE … DO … ENDWHILE"
+        if hint is None:
+            hint = self.declaration_form(tokens, checkpoint[1], i)
         note(P.UNEXPECTED_TOKEN, msg, tok.start_pos, tok.end_pos, hint)
         return self.panic(tokens, i, checkpoint)
+
+    def declaration_form(self, tokens: list[Tok], start: int, i: int) -> str | None:
+        """How the declaration broken at ``tokens[i]`` is written, when the statement is one."""
+        head = tokens[start].type if start < len(tokens) else ""
+        if head == "LOCAL" and start + 1 < len(tokens):
+            head = tokens[start + 1].type
+        if head == "ALIAS":
+            return "an alias is written `ALIAS basetype name;` (`ALIAS num count;`)"
+        if head in ("VAR", "PERS", "CONST", "TASK"):
+            return "a declaration is written `VAR type name;`, `VAR type name{n} := value;`"
+        if head == "NAME" and self.open_block(tokens, i, "ENDRECORD") is not None:
+            return "a record component is written `type name;` (`num x;`)"
+        return None
 
     @staticmethod
     def plausible(tokens, start: int, i: int, expected: frozenset[str]) -> frozenset[str]:
@@ -911,6 +931,33 @@ class _Recovery:
                     last.start_pos, last.end_pos, f"RAPID ends a {head.type} with {end_kw}",
                     (last.start_pos, last.end_pos, end_kw), f"Replace with {end_kw}")
         tokens[-1] = Tok(end_kw, last.value, last.start_pos, last.end_pos)
+
+    def dims_before_name(self, tokens: list[Tok], i: int, checkpoint, note):
+        """`VAR num{3} a := …;` (dimensions written after the type, as in C): reported once with the declaration
+        rewritten, and read as `VAR num a{3} := …;`."""
+        snapshot, start = checkpoint
+        k = start + 1 if start < len(tokens) and tokens[start].type in ("LOCAL", "TASK") else start
+        if not (tokens[i].type == "LBRACE" and i == k + 2 and tokens[k].type in ("VAR", "PERS", "CONST")
+                and tokens[k + 1].type == "NAME"):
+            return None
+        m = i + 1
+        while m < len(tokens) and tokens[m].type in ("NUMBER", "COMMA", "NAME", "STAR", "ADD_OP"):
+            m += 1
+        if m + 1 >= len(tokens) or tokens[m].type != "RBRACE" or tokens[m + 1].type != "NAME":
+            return None
+        name = tokens[m + 1]
+        probe = snapshot.copy()
+        try:
+            for t in tokens[start:i] + [name] + tokens[i:m + 1]:
+                probe.feed(t)
+        except ParseFailure:
+            return None
+        text = self.source.text
+        dims = text[tokens[i].start_pos:tokens[m].end_pos]
+        note(P.UNEXPECTED_TOKEN, f"the dimensions of `{name.value}` go after its name, not after the type",
+             tokens[i].start_pos, name.end_pos, f"write `{tokens[k].value} {tokens[k + 1].value} {name.value}{dims}`",
+             (tokens[i].start_pos, name.end_pos, f" {name.value}{dims}"), "Move the dimensions after the name")
+        return m + 2, probe
 
     def parameter_range(self, tokens: list[Tok]) -> tuple[int, int] | None:
         """(index of the `(`, index of the `)`) of a PROC/FUNC header's parameter list; without a `)`, the index
