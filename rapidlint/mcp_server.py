@@ -9,6 +9,8 @@ an IDE assistant then has these tools:
 ``simulate_rapid``
     Run the program in a cell: execution findings, how the run ended, the final joint values, where the parts
     ended up and the simulated cycle time.
+``render_run``
+    The 3-D view of that run (``rapidlint view``) as a PNG picture, at a finding, statement or time.
 ``explain_rule`` / ``list_rules``
     A rule's documentation and examples; the rules that are installed.
 ``build_correction_prompt``
@@ -46,7 +48,8 @@ _RAPIDLINT_TABLE = re.compile(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", re.MULT
 INSTRUCTIONS = (
     "rapidlint checks ABB RAPID robot programs. Call validate_rapid on every RAPID module you write and fix the "
     "findings (build_correction_prompt turns them into repair instructions). With a cell description, "
-    "simulate_rapid runs the program offline: reachability, joint limits, grips and releases, collisions. "
+    "simulate_rapid runs the program offline: reachability, joint limits, grips and releases, collisions; "
+    "render_run shows that run as a picture. "
     "explain_rule gives a rule's documentation."
 )
 
@@ -61,11 +64,18 @@ class _Out(BaseModel):
 class ValidationResult(_Out):
     """What ``validate_rapid`` returns."""
 
-    clean: bool = Field(description="No error or warning.")
+    clean: bool = Field(description="`rapidlint check` with the same files and options would exit 0: no finding "
+                                    "at or above the configuration's fail-on severity (default: error), no internal "
+                                    "error, and the path held RAPID files.")
+    exit_status: int = Field(description="The exit status `rapidlint check` would give: 0 clean, 1 findings at or "
+                                         "above fail-on, 2 an internal error or a path without RAPID files.")
     counts: dict[str, int] = Field(description="Number of findings per severity (error, warning, info, hint).")
     diagnostics: list[Diagnostic] = Field(description="The findings, sorted by file, line and column.")
     files: list[str] = Field(description="The files checked, relative to the server root.")
     errors: list[str] = Field(default_factory=list, description="Problems outside any file (plugins).")
+    not_run: list[str] = Field(default_factory=list,
+                               description="Rules that did not run because an input was missing, and how to give "
+                                           "it (e.g. the execution tier without a cell).")
 
 
 class PlacedPart(_Out):
@@ -184,11 +194,13 @@ class RapidlintTools:
     def validate_rapid(self, source: str | None = None, path: str | None = None, cell: str | None = None,
                        spec: str | None = None, config: str | None = None,
                        file_name: str | None = None) -> ValidationResult:
-        report = self._lint(source, path, cell, spec, config, file_name)
-        counts = report.counts_by_severity()
-        return ValidationResult(clean=counts["error"] == 0 and counts["warning"] == 0, counts=counts,
+        captured: dict[str, Any] = {}
+        report = self._lint(source, path, cell, spec, config, file_name, capture=captured)
+        # the CLI's exit status: fail-on from the configuration of the (first) path, as `rapidlint check` reads it
+        status = report.exit_code(captured["fail_on"])
+        return ValidationResult(clean=status == 0, exit_status=status, counts=report.counts_by_severity(),
                                 diagnostics=list(report.diagnostics), files=list(report.files),
-                                errors=list(report.errors))
+                                errors=list(report.errors), not_run=[n.message for n in report.not_run])
 
     def simulate_rapid(self, cell: str, source: str | None = None, path: str | None = None,
                        config: str | None = None, file_name: str | None = None) -> SimulationResult:
@@ -231,11 +243,25 @@ class RapidlintTools:
             motion_segments=len(trace.segments), failed_segments=len(trace.failed_segments), parts=parts,
             notes=notes)
 
+    def render_run(self, cell: str, source: str | None = None, path: str | None = None, config: str | None = None,
+                   file_name: str | None = None, at: str | None = None) -> tuple[str, bytes]:
+        """The view of the run as ``(text, png bytes)`` (see :mod:`rapidlint.view.mcp_tool`)."""
+        if not cell or not cell.strip():
+            raise ToolInputError("render_run needs a cell description ('cell')")
+        from rapidlint.errors import RapidlintError
+        from rapidlint.view.mcp_tool import render_report
+
+        report = self._lint(source, path, cell, None, config, file_name)
+        try:
+            return render_report(report, at)  # reads only the report (its paths are relative to the root)
+        except RapidlintError as exc:  # no browser, a bad 'at', a task the view cannot show
+            raise ToolInputError(str(exc)) from None
+
     def explain_rule(self, rule: str) -> RuleDoc:
         registry = self.host.registry
         cls = registry.get(rule.strip()) if rule and rule.strip() else None
         if cls is None:
-            close = _close_rule(rule.strip(), registry)
+            close = registry.suggest(rule.strip())
             raise ToolInputError(f"no rule has the code or name {rule!r}"
                                  + (f" (did you mean {close}?)" if close else "") + "; list_rules lists them")
         return RuleDoc(code=cls.code, name=cls.name, tier=cls.tier.value, severity=cls.severity.value,
@@ -279,7 +305,8 @@ class RapidlintTools:
             task_text = (task or "").strip() + ("\n\n" if task else "") + "Specification:\n" + "\n".join(
                 f"  {line}" for line in spec_text.splitlines())
         catalog = captured["linter"].catalog_for(report_robotware(report, prompt_path))
-        prompt = build_prompt(text, report, task=task_text, cell=cell_value, path=prompt_path, catalog=catalog)
+        prompt = build_prompt(text, report, task=task_text, cell=cell_value, path=prompt_path, catalog=catalog,
+                              picture_tool="render_run" if cell_value is not None else None)
         shown = [d for d in actionable_diagnostics(report.diagnostics)
                  if d.location.path == prompt_path and d.severity.value in ("error", "warning")]
         return CorrectionPrompt(prompt=prompt, clean=not shown, findings=len(shown))
@@ -333,6 +360,9 @@ class RapidlintTools:
             raise _tool_error(exc) from None
         if capture is not None:
             capture["session"] = box.get("session")
+            with _cwd(self.root):
+                first = target.relative_to(self.root).as_posix() or "." if target is not None else None
+                capture["fail_on"] = linter.resolver.for_path(first).fail_on
         return report
 
     # ---------------------------------------------------------------------------------------------- inputs
@@ -485,21 +515,6 @@ class _cwd:
 _RUN_LOCK = threading.RLock()
 
 
-def _close_rule(text: str, registry: Any) -> str | None:
-    """The code or name meant by a mistyped one: letters O/I/l typed for digits first, then the closest match."""
-    m = re.fullmatch(r"([A-Za-z]+)([0-9OoIl]{3})", text)
-    if m:
-        digits = m.group(2).translate(str.maketrans("OoIl", "0011"))
-        code = m.group(1).upper() + digits
-        if code in registry.by_code:
-            return code
-    from difflib import get_close_matches
-
-    close = (get_close_matches(text.upper(), list(registry.by_code), n=1)
-             or get_close_matches(text.lower(), list(registry.by_name), n=1))
-    return close[0] if close else None
-
-
 def _rounded(values: Any, digits: int) -> list[float]:
     """Floats rounded for reading (the simulation's own noise is far below a micrometre); -0.0 becomes 0.0."""
     return [round(float(v), digits) + 0.0 for v in values]
@@ -581,6 +596,23 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
                        file_name: NameArg = None) -> SimulationResult:
         return guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
                                               file_name=file_name)
+
+    @server.tool(description="Render the simulated run in a cell as a PNG picture (the 3-D view of rapidlint view: "
+                             "cell, robot, TCP paths, parts, findings in place) at a finding, statement or time "
+                             "(default: the first error), with a text saying what it shows.",
+                 structured_output=False)
+    def render_run(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
+                   source: SourceArg = None, path: PathArg = None, config: ConfigArg = None,
+                   file_name: NameArg = None,
+                   at: Annotated[str | None, Field(description="What to show: a rule code (RL310), FILE:LINE or "
+                                                               "a time in seconds.", max_length=200)] = None
+                   ) -> list[Any]:
+        from mcp.server.mcpserver.utilities.types import Image
+        from mcp.types import TextContent
+
+        text, png = guarded(tools.render_run)(cell=cell, source=source, path=path, config=config,
+                                              file_name=file_name, at=at)
+        return [TextContent(type="text", text=text), Image(data=png, format="png")]
 
     @server.tool(description="The documentation of one rapidlint rule (by code such as RL204 or by name): what "
                              "it finds, why it matters, an example and how to fix it.")

@@ -142,9 +142,11 @@ def test_declaration_rules():
 def test_quaternion_fix_is_the_normalised_value():
     text = "MODULE m\n  CONST robtarget p := [[1,2,3],[0.7,0,0.7,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\nENDMODULE\n"
     (d,) = lint(text, "RL270")
-    assert d.fix is not None and d.fix.applicability == "safe"
+    assert d.fix is not None and d.fix.applicability == "unsafe"  # norm 0.99: not rounding (see RL270)
     assert d.fix.edits[0].content == "[0.707107,0,0.707107,0]"
     assert "0.989949" in d.message
+    (rounded,) = lint(text.replace("[0.7,0,0.7,0]", "[0.707,0,0.707,0]"), "RL270")
+    assert rounded.fix.applicability == "safe" and rounded.fix.edits[0].content == "[0.707107,0,0.707107,0]"
     # a tighter or looser tolerance comes from the configuration
     loose = "MODULE m\n  CONST orient q := [0.707,0,0.707,0];\nENDMODULE\n"
     assert lint(loose, "RL270") and not lint(loose, "RL270", rules={"non-unit-quaternion": {"tolerance": 0.01}})
@@ -165,8 +167,12 @@ def test_tool_and_load_sanity():
     text = f"MODULE m\n{data}ENDMODULE\n"
     found = lint(text, "RL271", "RL272")
     assert [(d.code, d.location.line, d.severity.value) for d in found] == [
-        ("RL271", 2, "error"), ("RL272", 3, "warning"), ("RL271", 4, "warning")]
+        ("RL271", 2, "warning"), ("RL272", 3, "warning")]  # lNone (line 4) is "no payload", like load0
     assert "41438" in found[0].hint
+    moved = lint(f"MODULE m\n{data}  PROC main()\n    MoveL Offs(CRobT(),0,0,5), v100, fine, t0;\n  ENDPROC\n"
+                 "ENDMODULE\n", "RL271")
+    assert [(d.location.line, d.severity.value) for d in moved] == [(2, "error")]
+    assert "MoveL moves with it" in moved[0].message
 
 
 def test_confdata_extax_speed_zone():
@@ -226,8 +232,11 @@ def test_known_start_pose():
     assert lines(module("    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == [6]
     assert lines(module("    MoveJ pHome, v100, fine, tool0;\n    MoveL pWork, v100, fine, tool0;\n", data),
                  "RL283") == []
+    # any joint move first counts: to a computed target, or to a literal robtarget
     assert lines(module("    MoveJ Offs(pWork,0,0,9), v100, fine, tool0;\n    MoveL pWork, v100, fine, tool0;\n",
-                        data), "RL283") == [7]
+                        data), "RL283") == []
+    assert lines(module("    MoveJ [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v100, fine, tool0;\n"
+                        "    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    MoveL Offs(CRobT(),0,0,50), v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    External_Init;\n    MoveL pWork, v100, fine, tool0;\n", data), "RL283") == []
     assert lines(module("    init;\n    MoveL pWork, v100, fine, tool0;\n", data,
