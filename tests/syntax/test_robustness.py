@@ -40,8 +40,9 @@ def test_directory_without_rapid_files(tmp_path) -> None:
     (tmp_path / "notes.txt").write_text("nothing here")
     proc = run_cli("check", str(tmp_path))
     assert "Traceback" not in proc.stderr
-    assert proc.returncode == 0
-    assert "no rapid files" in (proc.stdout + proc.stderr).lower()
+    # A path that holds no RAPID file is a usage error that names the path (exit 2), not a clean run.
+    assert proc.returncode == 2
+    assert "no rapid file found" in proc.stderr.lower() and tmp_path.name in proc.stderr
 
 
 def test_thousand_nested_ifs() -> None:
