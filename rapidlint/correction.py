@@ -31,7 +31,7 @@ from rapidlint.diagnostics import Diagnostic, Severity
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.catalog import Catalog
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 # Findings the model cannot act on: an internal error of rapidlint, or rules skipped for a missing input.
 NOT_ACTIONABLE = frozenset({"RL001", "RL002"})

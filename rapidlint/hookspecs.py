@@ -44,7 +44,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
     from rapidlint.config import Config
     from rapidlint.diagnostics import Diagnostic
-    from rapidlint.engine import Report, Session
+    from rapidlint.engine import Session
+    from rapidlint.report import Report
     from rapidlint.output.base import Formatter
     from rapidlint.rules.base import Rule
 

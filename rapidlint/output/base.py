@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING, ClassVar
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.diagnostics import Diagnostic
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 
 @dataclass

@@ -22,7 +22,7 @@ from rapidlint.output.base import Formatter
 from rapidlint.output.sarif import find_repo_root, repo_relative
 
 if TYPE_CHECKING:  # pragma: no cover
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 COMMANDS = {"error": "error", "warning": "warning", "info": "notice", "hint": "notice"}
 

@@ -19,7 +19,7 @@ from rapidlint.output.base import Formatter
 if TYPE_CHECKING:  # pragma: no cover
     import xml.etree.ElementTree as ET
 
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 FAILING = frozenset({"error", "warning"})
 SUITE_NAME = "rapidlint"

@@ -16,7 +16,7 @@ from rapidlint.diagnostics import Severity
 from rapidlint.output.base import Formatter
 
 if TYPE_CHECKING:  # pragma: no cover
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 
 class LlmFormatter(Formatter):

@@ -28,7 +28,7 @@ from rapidlint.diagnostics import Diagnostic, Location
 from rapidlint.output.base import Formatter
 
 if TYPE_CHECKING:  # pragma: no cover
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 SARIF_VERSION = "2.1.0"
 SARIF_SCHEMA_URI = "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"
