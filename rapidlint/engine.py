@@ -85,18 +85,29 @@ class Linter:
             files is shared out to forked worker processes (POSIX only; see :mod:`rapidlint.parallel`): the
             findings are the same, but :attr:`Report.parsed`, :attr:`Report.contexts` and ``Session.tasks`` then
             hold only what this process checked itself. Do not ask for several from a multi-threaded program.
+        tiers: run only the rules of these tiers (the meta tier always runs); None runs every tier. A rule left
+            out this way is not reported as skipped (``RL002``). The language server checks the structural and
+            semantic tiers while the user types and the execution tier apart.
+        reuse_parses: keep the syntax tree of each file and reuse it while the file's text is the same (one tree
+            per path: the memory stays that of the files last seen). For long-lived clients that lint the same
+            files again and again (the language server); a one-shot run gains nothing from it.
     """
 
     def __init__(self, *, host: PluginHost | None = None, config: Config | str | Path | None = None,
                  overrides: Overrides | None = None, inputs: Mapping[str, Any] | None = None,
-                 no_plugins: bool = False, verbose: bool = False, jobs: int = 1):
+                 no_plugins: bool = False, verbose: bool = False, jobs: int = 1,
+                 tiers: Iterable[Tier] | None = None, reuse_parses: bool = False):
         self.host = host or PluginHost(third_party=False if no_plugins else None)
         self.resolver = ConfigResolver(self.host.registry, self.host.config_models, config=config,
                                        overrides=overrides)
         self.given_inputs = dict(inputs or {})
         self.verbose = verbose
         self.jobs = jobs
+        self.tiers = frozenset(tiers) if tiers is not None else None
+        self._config_args = (config, overrides)
         self._catalogs: dict[str, Any] = {}
+        # display path -> (source, parse result) of the text last parsed there (reuse_parses)
+        self.parses: dict[str, tuple[SourceFile, Any]] | None = {} if reuse_parses else None
 
     @property
     def registry(self):
@@ -114,6 +125,40 @@ class Linter:
         run = _Run(self, paths, sources or {})
         with _without_cyclic_gc():
             return run.execute()
+
+    def discover(self, paths: Sequence[str | Path]) -> Discovered:
+        """The task plans for ``paths`` as a run would form them (configuration tasks, backups, ``.pgf`` files,
+        directories), without reading any RAPID file. With :meth:`lint_discovered`, a client that knows the
+        workspace (the language server) re-checks just the task(s) of one file."""
+        return self._discoverer().discover([Path(p) for p in paths])
+
+    def lint_discovered(self, found: Discovered, *, sources: Mapping[Path, SourceFile] | None = None,
+                        only: Iterable[str | Path] | None = None) -> Report:
+        """Lint the task plans of ``found`` (from :meth:`discover`, possibly a subset of its plans).
+
+        ``sources`` replaces the on-disk text of files as in :meth:`lint_paths` (an editor's unsaved buffers).
+        ``only`` checks just the tasks holding one of these files: a directory of independent programs is one plan
+        that is split into tasks after parsing, and an edit in one program cannot change the others' findings.
+        The report then lists only the files of the tasks checked.
+        """
+        paths = sorted({p for plan in found.plans for p in plan.paths}, key=str)
+        run = _Run(self, paths, sources or {})
+        if only is not None:
+            run.only = {_resolve(Path(p)) for p in only}
+        with _without_cyclic_gc():
+            return run.execute(found=found)
+
+    def reload_config(self) -> None:
+        """Forget the configurations read so far (a configuration file changed): the next run reads them again."""
+        config, overrides = self._config_args
+        self.resolver = ConfigResolver(self.host.registry, self.host.config_models, config=config,
+                                       overrides=overrides)
+
+    def _discoverer(self) -> Discoverer:
+        host = self.host
+        hook_ignore = host.ignore_file if host.pm.hook.rapidlint_ignore_file.get_hookimpls() else None
+        hook_extra = host.discover_files if host.pm.hook.rapidlint_discover_files.get_hookimpls() else None
+        return Discoverer(self.resolver.for_path, hook_ignore, hook_extra)
 
     def lint_source(self, text: str | bytes, path: str = "<stdin>") -> Report:
         """Lint one module given as text; ``path`` is used for messages and to find the configuration."""
@@ -235,10 +280,11 @@ class _Run:
         self._rules: dict[type[Rule], Rule] = {}
         self._contexts: dict[int, TaskContext] = {}
         self.enabled_anywhere: set[str] = set()
+        self.only: set[Path] | None = None  # check only the tasks holding one of these files (lint_discovered)
 
     # ---------------------------------------------------------------------------------------------- overall
 
-    def execute(self, stdin: SourceFile | None = None) -> Report:
+    def execute(self, stdin: SourceFile | None = None, found: Discovered | None = None) -> Report:
         base_path = Path(stdin.path) if stdin is not None and stdin.path != "<stdin>" else (
             self.paths[0] if self.paths else None)
         session = Session(self.host, list(self.paths), self.resolver.for_path(base_path), self.linter.verbose)
@@ -248,7 +294,7 @@ class _Run:
             self._stdin_task(stdin)
             diagnostics = self._check_tasks()
         else:
-            found = self._find()
+            found = self._find(found)
             workers = 1
             if self.linter.jobs != 1 and sum(len(plan.paths) for plan in found.plans) > 1:
                 from rapidlint import parallel  # only for runs that may be shared out
@@ -261,6 +307,10 @@ class _Run:
                 self._form_tasks(found)
                 diagnostics = self._check_tasks()
         session.tasks = self.tasks
+        if self.only is not None:
+            kept = {f.path for t in self.tasks for f in t.files}
+            self.report.files = [p for p in self.report.files if p in kept]
+            diagnostics = [d for d in diagnostics if d.location.path in kept or d.code == "RL002"]
         diagnostics = self.host.post_process(diagnostics, session)
         self.report.diagnostics = sorted(diagnostics, key=Diagnostic.sort_key)
         self.report.registry = self.registry
@@ -298,18 +348,19 @@ class _Run:
                 continue
             by_path = {f.path: f for f in files}
             for shape, config, robotware in self._shape_tasks(plan, [FileOutline.of(f) for f in files]):
+                if self.only is not None and not any(_resolve(Path(by_path[p].source.path)) in self.only
+                                                     for p in shape.paths):
+                    continue
                 task = Task(shape.name, [by_path[p] for p in shape.paths], shape.entry, shape.discovery, shape.shared,
                             robotware, shape.root)
                 self.tasks.append(task)
                 self.task_configs[id(task)] = config
 
-    def _find(self) -> Discovered:
-        """Task plans for the run's paths; discovery's own findings and silent skips are recorded."""
-        hook_ignore = self.host.ignore_file if self.host.pm.hook.rapidlint_ignore_file.get_hookimpls() else None
-        hook_extra = (self.host.discover_files if self.host.pm.hook.rapidlint_discover_files.get_hookimpls()
-                      else None)
-        discoverer = Discoverer(self.resolver.for_path, hook_ignore, hook_extra)
-        found = discoverer.discover(self.paths)
+    def _find(self, found: Discovered | None = None) -> Discovered:
+        """Task plans for the run's paths (or those given); discovery's own findings and silent skips are
+        recorded."""
+        if found is None:
+            found = self.linter._discoverer().discover(self.paths)
         for path, reason in found.skipped:
             self.report.skipped.append((_display(path), reason))
         for note in found.notes:
@@ -365,6 +416,14 @@ class _Run:
     def _parse(self, source: SourceFile, display: str) -> ParsedFile | None:
         from rapidlint.syntax import parse
 
+        parses = self.linter.parses
+        cached = parses.get(display) if parses is not None else None
+        if cached is not None and cached[0].text == source.text and cached[0].encoding == source.encoding:
+            source, result = cached  # the same text: its tree (whose spans index that source's lines)
+            self.report.sources[display] = source
+            pf = ParsedFile(display, source, result.program, list(result.problems))
+            self.report.parsed[display] = pf
+            return pf
         self.report.sources[display] = source
         try:
             result = parse(source)
@@ -372,6 +431,8 @@ class _Run:
             self._internal_error(_file_location(display), f"the parser crashed on this file: "
                                  f"{type(exc).__name__}: {exc}; the file was not checked")
             return None
+        if parses is not None:
+            parses[display] = (source, result)
         pf = ParsedFile(display, source, result.program, list(result.problems))
         self.report.parsed[display] = pf
         return pf
@@ -407,7 +468,9 @@ class _Run:
         return self._filter()
 
     def _checked_rules(self) -> list[type[Rule]]:
-        return [r for r in self.registry.rules if r.check is not Rule.check]
+        tiers = self.linter.tiers
+        return [r for r in self.registry.rules if r.check is not Rule.check
+                and (tiers is None or r.tier is Tier.meta or r.tier in tiers)]
 
     def _tiers(self, rules: list[type[Rule]]) -> list[Tier]:
         return sorted({r.tier for r in rules}, key=lambda t: t.order)
