@@ -17,7 +17,7 @@ import os
 import sys
 from typing import Any, Sequence
 
-COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp")
+COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp", "lsp")
 SEVERITIES = ("error", "warning", "info", "hint", "never")
 
 EPILOG = """\
@@ -105,6 +105,11 @@ def build_parser() -> argparse.ArgumentParser:
     mcp = sub.add_parser("mcp", help="serve the Model Context Protocol over stdio")
     mcp.add_argument("--root", default=".", help="the only directory whose files the tools may read (default: .)")
     mcp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
+    lsp = sub.add_parser("lsp", help="serve the Language Server Protocol over stdio (for editors)")
+    lsp.add_argument("--tcp", metavar="HOST:PORT", help="listen on a TCP port instead of stdio (for debugging)")
+    lsp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
+    lsp.add_argument("--config", metavar="FILE", help="use this configuration file for every file")
+    lsp.add_argument("--log", metavar="FILE", help="write the server's log to FILE")
     return parser
 
 
@@ -136,7 +141,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     verbose = getattr(args, "verbose", False)
     _skip_final_collection()
-    if args.command != "mcp":  # the server runs for long: its start-up does not matter
+    if args.command not in ("mcp", "lsp"):  # the servers run for long: their start-up does not matter
         _START_UP.pause_collector()
     try:
         return _dispatch(args)
@@ -221,6 +226,14 @@ def _dispatch(args: argparse.Namespace) -> int:
 
         serve(args.root, no_plugins=args.no_plugins)
         return 0
+    if command == "lsp":
+        from rapidlint.lsp import main as lsp_main  # the LSP stack loads for this command only
+
+        argv = ["--no-plugins"] if args.no_plugins else []
+        for flag, value in (("--tcp", args.tcp), ("--config", args.config), ("--log", args.log)):
+            if value:
+                argv += [flag, value]
+        return lsp_main(argv)
     raise AssertionError(command)  # pragma: no cover
 
 

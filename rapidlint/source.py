@@ -67,6 +67,31 @@ class LineIndex:
         end = self.starts[line] - len(self.breaks[line - 1]) if line < len(self.starts) else len(self.text)
         return self.text[start:end]
 
+    def editor_position(self, offset: int, unit: str = "utf-16") -> tuple[int, int]:
+        """0-based line and column of a character offset as an editor protocol counts them: ``unit`` is
+        ``utf-16`` (the Language Server Protocol's default: a character outside the BMP counts twice),
+        ``utf-8`` (bytes) or ``utf-32`` (characters)."""
+        line, column = self.line_col(offset)
+        if unit == "utf-32":
+            return line - 1, column - 1
+        start = self.starts[line - 1]
+        return line - 1, _units(self.text[start : start + column - 1], unit)
+
+    def editor_offset(self, line: int, column: int, unit: str = "utf-16") -> int:
+        """The character offset of a 0-based editor position (see :meth:`editor_position`); clamps to the line."""
+        if line >= len(self.starts):
+            return len(self.text)
+        start = self.starts[max(line, 0)]
+        text = self.line_text(max(line, 0) + 1)
+        if unit == "utf-32":
+            return start + min(max(column, 0), len(text))
+        counted = 0
+        for i, ch in enumerate(text):
+            if counted >= column:
+                return start + i
+            counted += _units(ch, unit)
+        return start + len(text)
+
     def byte_offset(self, offset: int) -> int:
         """Byte offset in the original file of a character offset (the BOM included)."""
         prefix = self.text[: max(0, offset)]
@@ -127,6 +152,14 @@ class SourceFile:
 
     def line_col(self, offset: int) -> tuple[int, int]:
         return self.lines.line_col(offset)
+
+
+def _units(text: str, unit: str) -> int:
+    if text.isascii():
+        return len(text)
+    if unit == "utf-8":
+        return len(text.encode("utf-8", "surrogatepass"))
+    return len(text) + sum(1 for ch in text if ord(ch) > 0xFFFF)  # utf-16: astral characters take two units
 
 
 def is_rapid_path(path: str | Path) -> bool:

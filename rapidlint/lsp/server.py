@@ -1,0 +1,402 @@
+"""``rapidlint lsp``: the language server (pygls 2, lsprotocol types).
+
+The server is a client of the engine like the CLI and the MCP server. Every change re-checks the structural and
+semantic tiers of the file's task after a short pause (``debounce``, 30 ms unless the client sets
+``initializationOptions.debounce`` in milliseconds) and publishes for every file of the task. The execution tier
+runs on open and save when the task's configuration names a cell, in a separate process (see
+:mod:`rapidlint.lsp.exec_worker`) that a newer edit of the task kills: typing never waits for a simulation.
+
+Diagnostics are pushed (``textDocument/publishDiagnostics``) to clients that do not pull them; clients that
+announce pull support get them from ``textDocument/diagnostic`` and ``workspace/diagnostic`` instead (a client
+doing both would show each finding twice).
+
+A failure inside the server (a rule or analysis bug is already an RL001 finding from the engine) is logged to the
+client and the request answers empty: the server keeps serving.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import functools
+import hashlib
+import json
+import logging
+import os
+import sys
+from pathlib import Path
+from typing import Any, Callable
+
+from lsprotocol import types as lsp
+from pygls.lsp.server import LanguageServer
+
+from rapidlint import __version__
+from rapidlint.diagnostics import Diagnostic, Tier
+from rapidlint.lsp import actions, completion, hover, navigation
+from rapidlint.lsp.convert import absolute, path_to_uri, to_diagnostic, uri_to_path
+from rapidlint.lsp.docs import RuleDocs
+from rapidlint.lsp.workspace import Workspace, format_exception
+
+log = logging.getLogger("rapidlint.lsp")
+
+DEFAULT_DEBOUNCE_S = 0.03
+
+
+class RapidlintServer(LanguageServer):
+    def __init__(self, *, no_plugins: bool = False, config: str | None = None):
+        super().__init__("rapidlint", __version__, text_document_sync_kind=lsp.TextDocumentSyncKind.Incremental)
+        self.no_plugins = no_plugins
+        self.config_path = config
+        self.ws: Workspace | None = None
+        self.docs: RuleDocs | None = None
+        self.debounce = DEFAULT_DEBOUNCE_S
+        self.pull = False
+        self._pending: dict[Path, asyncio.TimerHandle] = {}
+        self._exec: dict[Path, asyncio.subprocess.Process] = {}  # task's first file → running simulation
+        self._exec_results: dict[Path, tuple[str, list[Diagnostic]]] = {}  # file → (text digest, findings)
+        self._published: dict[Path, int | None] = {}
+        self.checks = 0  # number of checks run (tests and the benchmark read it)
+
+    # ----------------------------------------------------------------------------------------------- helpers
+
+    @property
+    def unit(self) -> str:
+        enc = self.workspace.position_encoding if self.ws is not None else None
+        return str(getattr(enc, "value", enc) or "utf-16")
+
+    def log(self, message: str, kind: lsp.MessageType = lsp.MessageType.Log) -> None:
+        log.info("%s", message)
+        try:
+            self.window_log_message(lsp.LogMessageParams(type=kind, message=message))
+        except Exception:  # noqa: BLE001 - before initialisation there is no client to tell
+            pass
+
+    def lines_of(self, display: str):
+        ws = self.ws
+        pf = ws.file(absolute(display)) if ws is not None else None
+        return pf.source.lines if pf is not None else None
+
+    def lsp_diagnostics(self, path: Path) -> list[lsp.Diagnostic]:
+        ws = self.ws
+        out = [to_diagnostic(d, self.lines_of, self.unit, self.docs.href) for d in ws.diagnostics.get(path, [])]
+        pf = ws.file(path)
+        cached = self._exec_results.get(path)
+        if cached is not None and pf is not None and cached[0] == _digest(pf.source.text):
+            out.extend(to_diagnostic(d, self.lines_of, self.unit, self.docs.href) for d in cached[1])
+        error = self._config_errors.get(path) if hasattr(self, "_config_errors") else None
+        if error:
+            out.insert(0, lsp.Diagnostic(range=lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)),
+                                         message=f"rapidlint could not check this file: {error}",
+                                         severity=lsp.DiagnosticSeverity.Error, source="rapidlint",
+                                         code="configuration"))
+        return out
+
+    def publish(self, paths) -> None:
+        if self.pull:
+            try:
+                self.workspace_diagnostic_refresh(None)
+            except Exception:  # noqa: BLE001 - the client may not support refresh
+                pass
+            return
+        for path in sorted(paths):
+            doc = self.workspace.text_documents.get(path_to_uri(path))
+            self.text_document_publish_diagnostics(lsp.PublishDiagnosticsParams(
+                uri=path_to_uri(path), diagnostics=self.lsp_diagnostics(path),
+                version=doc.version if doc is not None else None))
+
+    def check_now(self, path: Path, *, force: bool = False) -> set[Path]:
+        """Check the task of ``path`` and publish; returns the files whose findings changed."""
+        self._pending.pop(path, None)
+        ws = self.ws
+        try:
+            checked = ws.check(path, force=force)
+        except Exception as exc:  # noqa: BLE001 - a server bug must not stop the server
+            self.log(f"rapidlint: checking {path} failed: {format_exception(exc)}", lsp.MessageType.Error)
+            return set()
+        self.checks += 1
+        if not hasattr(self, "_config_errors"):
+            self._config_errors: dict[Path, str] = {}
+        if checked.config_error:
+            if self._config_errors.get(path) != checked.config_error:
+                self.log(f"rapidlint: {checked.config_error}", lsp.MessageType.Error)
+            self._config_errors[path] = checked.config_error
+        else:
+            for f in checked.files:
+                self._config_errors.pop(f, None)
+        for tb in ws.forget_traceback():
+            self.log(f"rapidlint: internal error (reported as RL001):\n{tb}", lsp.MessageType.Error)
+        if checked.files:
+            self.publish(checked.files)
+        return checked.files
+
+    def schedule(self, path: Path) -> None:
+        loop = asyncio.get_running_loop()
+        old = self._pending.pop(path, None)
+        if old is not None:
+            old.cancel()
+        self._pending[path] = loop.call_later(self.debounce, self.check_now, path)
+
+    # -------------------------------------------------------------------------------------- execution tier
+
+    def start_execution(self, path: Path) -> None:
+        """Simulate the task of ``path`` in the background when its configuration names a cell."""
+        ws = self.ws
+        try:
+            config = ws.config_of(path)
+        except Exception:  # noqa: BLE001 - a broken configuration was reported by the check
+            return
+        if not getattr(config, "cell", None):
+            return
+        infos = ws.tasks_of.get(path)
+        if not infos:
+            return
+        files = sorted(infos[0].files)
+        key = files[0]
+        self.cancel_execution(key)
+        request = {"files": [str(f) for f in files], "only": [str(path)], "no_plugins": self.no_plugins,
+                   "config": self.config_path,
+                   "sources": {str(f): ws.buffers[f] for f in files if f in ws.buffers}}
+        asyncio.ensure_future(self._run_execution(key, files, request))
+
+    def cancel_execution(self, key: Path) -> None:
+        proc = self._exec.pop(key, None)
+        if proc is not None and proc.returncode is None:
+            proc.kill()
+
+    def cancel_executions_of(self, path: Path) -> None:
+        for info in self.ws.tasks_of.get(path, []):
+            self.cancel_execution(min(info.files))
+
+    async def _run_execution(self, key: Path, files: list[Path], request: dict) -> None:
+        proc = await asyncio.create_subprocess_exec(
+            sys.executable, "-m", "rapidlint.lsp.exec_worker", stdin=asyncio.subprocess.PIPE,
+            stdout=asyncio.subprocess.PIPE, stderr=asyncio.subprocess.PIPE)
+        self._exec[key] = proc
+        out, err = await proc.communicate(json.dumps(request).encode())
+        if self._exec.get(key) is proc:
+            del self._exec[key]
+        if proc.returncode != 0:
+            if proc.returncode > 0:  # killed by a newer edit: negative
+                self.log(f"rapidlint: the simulation of {key.name}'s task failed: {err.decode(errors='replace')}",
+                         lsp.MessageType.Error)
+            return
+        result = json.loads(out)
+        texts = {Path(p): t for p, t in result["texts"].items()}
+        found: dict[Path, list[Diagnostic]] = {f: [] for f in files}
+        for item in result["diagnostics"]:
+            d = Diagnostic.model_validate(item)
+            p = absolute(d.location.path)
+            if p in found:
+                found[p].append(d)
+        for f, diags in found.items():
+            self._exec_results[f] = (_digest(texts.get(f, "")), diags)
+        self.publish(set(found))
+
+
+def _digest(text: str) -> str:
+    return hashlib.blake2b(text.encode("utf-8", "surrogatepass"), digest_size=16).hexdigest()
+
+
+def _guard(empty: Any = None) -> Callable:
+    """Answer ``empty`` and log when a feature handler fails: the server keeps serving."""
+
+    def wrap(fn):
+        @functools.wraps(fn)
+        def call(ls: RapidlintServer, params):
+            if ls.ws is None:
+                return empty
+            try:
+                return fn(ls, params)
+            except Exception as exc:  # noqa: BLE001
+                ls.log(f"rapidlint: {fn.__name__} failed: {format_exception(exc)}", lsp.MessageType.Error)
+                return empty
+        return call
+
+    return wrap
+
+
+def build_server(*, no_plugins: bool = False, config: str | None = None) -> RapidlintServer:
+    server = RapidlintServer(no_plugins=no_plugins, config=config)
+
+    @server.feature(lsp.INITIALIZE)
+    def initialize(ls: RapidlintServer, params: lsp.InitializeParams) -> None:
+        options = params.initialization_options if isinstance(params.initialization_options, dict) else {}
+        init = params.capabilities
+        roots = [uri_to_path(f.uri) for f in (ls.workspace.folders or {}).values()]
+        roots = [r for r in roots if r is not None]
+        if not roots and ls.workspace.root_path:
+            roots = [Path(ls.workspace.root_path)]
+        ls.ws = Workspace(roots, no_plugins=ls.no_plugins, config=ls.config_path)
+        ls.docs = RuleDocs(ls.ws.linter.registry, options.get("ruleUrl"))
+        if isinstance(options.get("debounce"), (int, float)) and options["debounce"] >= 0:
+            ls.debounce = options["debounce"] / 1000
+        text_caps = init.text_document
+        ls.pull = bool(text_caps and text_caps.diagnostic) and not options.get("push")
+
+    @server.feature(lsp.INITIALIZED)
+    def initialized(ls: RapidlintServer, params: lsp.InitializedParams) -> None:
+        ls.log(f"rapidlint {__version__}: {len(ls.ws.roots)} workspace folder(s), "
+               f"{'pull' if ls.pull else 'push'} diagnostics, positions in {ls.unit}")
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_OPEN)
+    def did_open(ls: RapidlintServer, params: lsp.DidOpenTextDocumentParams) -> None:
+        path = uri_to_path(params.text_document.uri)
+        if path is None or ls.ws is None:
+            return
+        path = absolute(str(path))
+        ls.ws.open(path, params.text_document.text)
+        ls.check_now(path)
+        ls.start_execution(path)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_CHANGE)
+    def did_change(ls: RapidlintServer, params: lsp.DidChangeTextDocumentParams) -> None:
+        path = uri_to_path(params.text_document.uri)
+        if path is None or ls.ws is None:
+            return
+        path = absolute(str(path))
+        ls.ws.change(path, ls.workspace.get_text_document(params.text_document.uri).source)
+        ls.cancel_executions_of(path)
+        ls.schedule(path)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_SAVE)
+    def did_save(ls: RapidlintServer, params: lsp.DidSaveTextDocumentParams) -> None:
+        path = uri_to_path(params.text_document.uri)
+        if path is None or ls.ws is None:
+            return
+        path = absolute(str(path))
+        ls.ws.files_changed([path])
+        ls.check_now(path)
+        ls.start_execution(path)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DID_CLOSE)
+    def did_close(ls: RapidlintServer, params: lsp.DidCloseTextDocumentParams) -> None:
+        path = uri_to_path(params.text_document.uri)
+        if path is None or ls.ws is None:
+            return
+        path = absolute(str(path))
+        ls.ws.close(path)
+        pending = ls._pending.pop(path, None)
+        if pending is not None:
+            pending.cancel()
+        # the file on disk is what the task sees now: its findings (and its task's) are those of the saved text,
+        # still shown like those of every other module of the task
+        ls.check_now(path, force=True)
+
+    @server.feature(lsp.WORKSPACE_DID_CHANGE_WATCHED_FILES)
+    def did_change_watched(ls: RapidlintServer, params: lsp.DidChangeWatchedFilesParams) -> None:
+        if ls.ws is None:
+            return
+        paths = [p for p in (uri_to_path(c.uri) for c in params.changes) if p is not None]
+        if ls.ws.files_changed([absolute(str(p)) for p in paths]):
+            for uri in list(ls.workspace.text_documents):
+                p = uri_to_path(uri)
+                if p is not None:
+                    ls.check_now(absolute(str(p)), force=True)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DIAGNOSTIC, lsp.DiagnosticOptions(
+        identifier="rapidlint", inter_file_dependencies=True, workspace_diagnostics=True))
+    @_guard(empty=lsp.RelatedFullDocumentDiagnosticReport(items=[]))
+    def pull_diagnostics(ls: RapidlintServer, params: lsp.DocumentDiagnosticParams):
+        path = absolute(str(uri_to_path(params.text_document.uri)))
+        pending = ls._pending.pop(path, None)
+        if pending is not None or path not in ls.ws.diagnostics:
+            if pending is not None:
+                pending.cancel()
+            ls.ws.check(path)
+        return lsp.RelatedFullDocumentDiagnosticReport(items=ls.lsp_diagnostics(path))
+
+    @server.feature(lsp.WORKSPACE_DIAGNOSTIC)
+    @_guard(empty=lsp.WorkspaceDiagnosticReport(items=[]))
+    def workspace_diagnostics(ls: RapidlintServer, params: lsp.WorkspaceDiagnosticParams):
+        ls.ws.check_everything()
+        items = []
+        for path in sorted(ls.ws.diagnostics):
+            doc = ls.workspace.text_documents.get(path_to_uri(path))
+            items.append(lsp.WorkspaceFullDocumentDiagnosticReport(
+                uri=path_to_uri(path), items=ls.lsp_diagnostics(path),
+                version=doc.version if doc is not None else None))
+        return lsp.WorkspaceDiagnosticReport(items=items)
+
+    @server.feature(lsp.TEXT_DOCUMENT_HOVER)
+    @_guard()
+    def on_hover(ls: RapidlintServer, params: lsp.HoverParams):
+        return hover.hover(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_COMPLETION, lsp.CompletionOptions(trigger_characters=[".", "\\"]))
+    @_guard()
+    def on_completion(ls: RapidlintServer, params: lsp.CompletionParams):
+        return completion.complete(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_SIGNATURE_HELP,
+                    lsp.SignatureHelpOptions(trigger_characters=[" ", ",", "("], retrigger_characters=[","]))
+    @_guard()
+    def on_signature(ls: RapidlintServer, params: lsp.SignatureHelpParams):
+        return completion.signature_help(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DEFINITION)
+    @_guard()
+    def on_definition(ls: RapidlintServer, params: lsp.DefinitionParams):
+        return navigation.definition(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_REFERENCES)
+    @_guard()
+    def on_references(ls: RapidlintServer, params: lsp.ReferenceParams):
+        return navigation.references(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_PREPARE_RENAME)
+    @_guard()
+    def on_prepare_rename(ls: RapidlintServer, params: lsp.PrepareRenameParams):
+        return navigation.prepare_rename(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_RENAME, lsp.RenameOptions(prepare_provider=True))
+    @_guard()
+    def on_rename(ls: RapidlintServer, params: lsp.RenameParams):
+        return navigation.rename(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
+    @_guard(empty=[])
+    def on_document_symbol(ls: RapidlintServer, params: lsp.DocumentSymbolParams):
+        return navigation.document_symbols(ls, params)
+
+    @server.feature(lsp.WORKSPACE_SYMBOL)
+    @_guard(empty=[])
+    def on_workspace_symbol(ls: RapidlintServer, params: lsp.WorkspaceSymbolParams):
+        return navigation.workspace_symbols(ls, params)
+
+    @server.feature(lsp.TEXT_DOCUMENT_CODE_ACTION, lsp.CodeActionOptions(code_action_kinds=[
+        lsp.CodeActionKind.QuickFix, actions.FIX_ALL_KIND]))
+    @_guard(empty=[])
+    def on_code_action(ls: RapidlintServer, params: lsp.CodeActionParams):
+        return actions.code_actions(ls, params)
+
+    return server
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``rapidlint lsp [--tcp HOST:PORT] [--no-plugins] [--config FILE] [--log FILE]``."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="rapidlint lsp", description="the rapidlint language server (stdio)")
+    parser.add_argument("--tcp", metavar="HOST:PORT", help="listen on a TCP port instead of stdio (for debugging)")
+    parser.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
+    parser.add_argument("--config", metavar="FILE", help="use this configuration file for every file")
+    parser.add_argument("--log", metavar="FILE", help="write the server's log to FILE")
+    args = parser.parse_args(argv)
+    if args.log:
+        logging.basicConfig(filename=args.log, level=logging.INFO)
+    host = port = None
+    if args.tcp:
+        host, _, port_text = args.tcp.rpartition(":")
+        if not host or not port_text.isdigit():
+            print(f"rapidlint lsp: error: --tcp {args.tcp!r}: expected HOST:PORT, e.g. 127.0.0.1:2087",
+                  file=sys.stderr)
+            return 2
+        port = int(port_text)
+    if args.config and not os.path.isfile(args.config):
+        print(f"rapidlint lsp: error: --config {args.config}: no such file", file=sys.stderr)
+        return 2
+    server = build_server(no_plugins=args.no_plugins, config=args.config)
+    if host is not None:
+        server.start_tcp(host, port)
+    else:
+        server.start_io()
+    return 0
