@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import asyncio
+import os
 import sys
 from pathlib import Path
 
@@ -16,8 +17,9 @@ def server_command(*extra: str) -> list[str]:
 
 
 async def start(root: Path, *, pull: bool = False, options: dict | None = None, cwd: Path | None = None,
-                extra: tuple[str, ...] = ()) -> LanguageClient:
-    config = ClientServerConfig(server_command=server_command(*extra), server_env=None)
+                extra: tuple[str, ...] = (), env: dict | None = None) -> LanguageClient:
+    config = ClientServerConfig(server_command=server_command(*extra),
+                                server_env={**os.environ, **env} if env else None)
     client = await config.start()
     caps = client_capabilities("visual-studio-code")
     if not pull:
