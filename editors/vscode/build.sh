@@ -11,6 +11,6 @@ else
 fi
 npx tsc -p ./ --noEmit
 npx esbuild src/extension.ts --bundle --platform=node --format=cjs --target=node18 \
-  --external:vscode --outfile=out/extension.js
+  --minify --external:vscode --outfile=out/extension.js
 npx vsce package --no-dependencies --allow-missing-repository -o rapidlint.vsix
 ls -l rapidlint.vsix
