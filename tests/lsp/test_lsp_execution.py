@@ -1,0 +1,40 @@
+"""The execution tier in the editor: with a cell in the configuration, the simulation's findings arrive after
+open, in a worker process; an edit makes them stale (they are dropped until the next save simulates again)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+from lsprotocol import types as lsp
+from lsp_helpers import codes, open_doc, start, wait_diagnostics
+
+pytest.importorskip("pinocchio", reason="the exec extra is not installed")
+
+ROOT = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.asyncio
+
+
+async def test_simulation_findings_arrive_and_go_stale(tmp_path: Path):
+    task = tmp_path / "cell_task"
+    task.mkdir()
+    module = task / "green_out_of_reach.mod"
+    shutil.copy(ROOT / "fixtures" / "programs" / "seed" / "green_out_of_reach.mod", module)
+    cell = (ROOT / "fixtures" / "cells" / "seed_pick_place.yaml").as_posix()  # beside the MOC.cfg it names
+    (task / "rapidlint.toml").write_text(f'cell = "{cell}"\n')
+    client = await start(task)
+    try:
+        uri = open_doc(client, module)
+        ds = await wait_diagnostics(client, module, lambda ds: "RL300" in codes(ds), timeout=240)
+        rl300 = next(d for d in ds if d.code == "RL300")
+        assert rl300.severity == lsp.DiagnosticSeverity.Error and rl300.range.start.line == 65
+        assert "out of reach" in rl300.message
+        # an unsaved edit: the simulated findings no longer match the text, the others are recomputed
+        client.text_document_did_change(lsp.DidChangeTextDocumentParams(
+            text_document=lsp.VersionedTextDocumentIdentifier(uri=uri, version=2),
+            content_changes=[lsp.TextDocumentContentChangePartial(
+                range=lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)), text="! edited\n")]))
+        await wait_diagnostics(client, module, lambda ds: "RL300" not in codes(ds))
+    finally:
+        await client.shutdown_session()
