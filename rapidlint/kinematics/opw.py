@@ -267,6 +267,22 @@ def reach_deficit(model: RobotModel, pose: Pose) -> float:
     return _reach_deficit_wc(kc, cx, cy, cz)
 
 
+def reach_margin(model: RobotModel, pose: Pose) -> float:
+    """How far (mm) the wrist centre of a tool0 target lies inside the reachable shell, on the better of the
+    front and back branches; negative when it lies outside (by :func:`reach_deficit`). Joint limits are not
+    considered."""
+    kc = model.kin
+    (cx, cy, cz), _ = _wrist_centre_of(kc, pose)
+    deficit = _reach_deficit_wc(kc, cx, cy, cz)
+    if deficit > 0.0:
+        return -deficit
+    rho = math.hypot(cx, cy)
+    r = math.sqrt(max(rho * rho - kc.b * kc.b, 0.0))
+    v = cz - kc.c1
+    return max(min(kc.reach_max - s, s - kc.reach_min)
+               for s in (math.hypot(r - kc.a1, v), math.hypot(r + kc.a1, v)))
+
+
 def inverse(model: RobotModel, pose: Pose) -> IKResult:
     """All closed-form solutions (up to 8) for a tool0 pose in the base frame.
 

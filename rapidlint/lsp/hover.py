@@ -24,6 +24,9 @@ def hover(ls: Any, params: lsp.HoverParams) -> lsp.Hover | None:
         text = symbol_markdown(cur)
         if text:
             parts.append(text)
+        moves = simulation_markdown(ls, cur)
+        if moves:
+            parts.append(moves)
     parts.extend(finding_markdown(ls, cur))
     if not parts:
         return None
@@ -137,3 +140,33 @@ def _explanation(rule: Any, registry: Any) -> str:
 def _execution_findings(ls: Any, cur: Cursor) -> list:
     cached = ls._exec_results.get(cur.path)
     return list(cached[1]) if cached else []
+
+
+def simulation_markdown(ls: Any, cur: Cursor) -> str | None:
+    """With a cell simulated: on a robtarget (or jointtarget) name, where the robot ended at the moves to it —
+    joint values, confdata, reach margin — the moves on the cursor's line first."""
+    from rapidlint.lsp.server import simulated_moves
+
+    sym = resolve(cur)
+    if sym is None or sym.type not in ("robtarget", "jointtarget"):
+        return None
+    line = cur.file.source.lines.line_col(cur.offset)[0]
+    files = sorted({i for info in ls.ws.tasks_of.get(cur.path, []) for i in info.files}) or [cur.path]
+    visits = []
+    for f in files:
+        for m in simulated_moves(ls, f):
+            if (m.get("target") or "").lower() == sym.key:
+                visits.append((0 if f == cur.path and m["line"] == line else 1, f, m))
+    if not visits:
+        return None
+    visits.sort(key=lambda v: (v[0], str(v[1]), v[2]["line"]))
+    rows = ["| move | joints (deg) | confdata | reach margin |", "|---|---|---|---|"]
+    for _, f, m in visits[:8]:
+        joints = ", ".join(f"{j:.1f}" for j in m["joints"]) if m["joints"] else m["status"].replace("_", " ")
+        conf = "[" + ",".join(str(c) for c in m["conf"]) + "]" if m["conf"] else "–"
+        margin = m.get("reach_margin_mm")
+        reach = f"{margin:.0f} mm" if margin is not None and margin >= 0 else (
+            f"out of reach by {-margin:.0f} mm" if margin is not None else "–")
+        rows.append(f"| {m['instruction']} {f.name}:{m['line']} | {joints} | {conf} | {reach} |")
+    more = f"\n\n({len(visits) - 8} more)" if len(visits) > 8 else ""
+    return f"**Simulated** in the cell:\n\n" + "\n".join(rows) + more

@@ -53,6 +53,7 @@ class RapidlintServer(LanguageServer):
         self._pending: dict[Path, asyncio.TimerHandle] = {}
         self._exec: dict[Path, asyncio.subprocess.Process] = {}  # task's first file → running simulation
         self._exec_results: dict[Path, tuple[str, list[Diagnostic]]] = {}  # file → (text digest, findings)
+        self._exec_moves: dict[Path, tuple[str, list[dict]]] = {}  # file → (text digest, simulated moves in it)
         self._published: dict[Path, int | None] = {}
         self.checks = 0  # number of checks run (tests and the benchmark read it)
 
@@ -187,9 +188,24 @@ class RapidlintServer(LanguageServer):
             p = absolute(d.location.path)
             if p in found:
                 found[p].append(d)
+        moves: dict[Path, list[dict]] = {f: [] for f in files}
+        for move in result.get("moves", []):
+            p = Path(move["path"])
+            if p in moves:
+                moves[p].append(move)
         for f, diags in found.items():
             self._exec_results[f] = (_digest(texts.get(f, "")), diags)
+            self._exec_moves[f] = (_digest(texts.get(f, "")), moves[f])
         self.publish(set(found))
+
+
+def simulated_moves(ls: RapidlintServer, path: Path) -> list[dict]:
+    """The simulated moves of ``path`` while its text is the one simulated (else none)."""
+    cached = ls._exec_moves.get(path)
+    pf = ls.ws.file(path) if ls.ws is not None else None
+    if cached is None or pf is None or cached[0] != _digest(pf.source.text):
+        return []
+    return cached[1]
 
 
 def _digest(text: str) -> str:

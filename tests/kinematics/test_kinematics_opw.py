@@ -152,3 +152,20 @@ def test_unnormalized_target_quaternion_is_accepted():
     (p, q) = opw.forward(m, joints)
     sols = opw.inverse(m, (p, tuple(2.0 * c for c in q)))
     assert any(max(_angle_diff(a, b) for a, b in zip(s.joints, joints)) < 1e-6 for s in sols)
+
+
+def test_reach_margin_is_the_distance_inside_the_shell(rng):
+    m = load_robot("irb1600_8_145")
+    kc = m.kin
+    tool_z_forward = F.orient_zyx(0.0, 90.0, 0.0)
+    # straight ahead at shoulder height: the stretched arm's shell is reach_max from the shoulder
+    for inside in (0.0, 50.0, 200.0):
+        pose = ((kc.a1 + kc.reach_max - inside + kc.c4, 0.0, kc.c1), tool_z_forward)
+        assert opw.reach_margin(m, pose) == pytest.approx(inside, abs=1e-6)
+    for _ in range(300):  # the sign agrees with solvability; outside, the margin is minus the deficit
+        pose = (tuple(rng.uniform(-2500, 2500) for _ in range(3)),
+                F.orient_zyx(rng.uniform(-180, 180), rng.uniform(-89, 89), rng.uniform(-180, 180)))
+        margin, deficit = opw.reach_margin(m, pose), opw.reach_deficit(m, pose)
+        assert (margin >= 0.0) == (deficit == 0.0)
+        if deficit > 0.0:
+            assert margin == pytest.approx(-deficit)

@@ -30,6 +30,14 @@ async def test_simulation_findings_arrive_and_go_stale(tmp_path: Path):
         rl300 = next(d for d in ds if d.code == "RL300")
         assert rl300.severity == lsp.DiagnosticSeverity.Error and rl300.range.start.line == 65
         assert "out of reach" in rl300.message
+        # hover on a robtarget used by moves: where the simulated robot ended there
+        text = module.read_text().splitlines()
+        line = next(i for i, t in enumerate(text) if "MoveJ" in t and "pHome" in t)
+        col = text[line].index("pHome") + 1
+        h = await client.text_document_hover_async(lsp.HoverParams(
+            text_document=lsp.TextDocumentIdentifier(uri), position=lsp.Position(line, col)))
+        assert "Simulated" in h.contents.value and "reach margin" in h.contents.value, h.contents.value
+        assert "joints (deg)" in h.contents.value and " mm |" in h.contents.value
         # an unsaved edit: the simulated findings no longer match the text, the others are recomputed
         client.text_document_did_change(lsp.DidChangeTextDocumentParams(
             text_document=lsp.VersionedTextDocumentIdentifier(uri=uri, version=2),
