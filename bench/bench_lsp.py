@@ -7,8 +7,9 @@ The server runs as ``python -m rapidlint lsp`` (stdio), driven by pygls's client
 
 * latency: the 2 000-line bench module (bench/gen_module.py) is opened in an empty workspace; each edit changes
   one line (a numeric literal, so the text stays valid) and the time is taken from sending ``didChange`` to
-  receiving ``publishDiagnostics`` for that document version. The server's default pause before checking
-  (debounce, 30 ms) is included unless ``--debounce`` says otherwise.
+  receiving ``publishDiagnostics`` for that document version; the next edit follows ``--pause`` ms later (typing
+  speed). The server checks an edit after a quiet spell at once and waits its debounce (30 ms) only while edits
+  keep coming, so with a pause longer than the debounce the latency is the check itself.
   The same minutes, the engine alone lints the module in the benchmark's process (``engine_lint_median_ms``):
   the machine's speed varies with its load, the difference is the server's own cost.
 * memory: the server's resident set size (``/proc/<pid>/status`` VmRSS) after every 100 of ``--memory-edits``
@@ -119,7 +120,7 @@ def _engine_lint_ms(module: Path, text: str) -> float:
     return (time.perf_counter() - t0) * 1e3
 
 
-async def latency_and_memory(edits: int, memory_edits: int, debounce_ms: float | None) -> dict:
+async def latency_and_memory(edits: int, memory_edits: int, debounce_ms: float | None, pause_s: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp).resolve()
         module = root / "BenchModule.mod"
@@ -150,6 +151,7 @@ async def latency_and_memory(edits: int, memory_edits: int, debounce_ms: float |
                     range=lsp.Range(lsp.Position(n, 0), lsp.Position(n, len(lines[n]))), text=new_line)]))
             lines[n] = new_line
             arrived = await asyncio.wait_for(done, 60)
+            await asyncio.sleep(pause_s)  # the user's next keystroke comes a little later
             if i < edits:
                 samples.append((arrived - sent) * 1e3)
             if (i + 1) % 100 == 0:
@@ -161,6 +163,7 @@ async def latency_and_memory(edits: int, memory_edits: int, debounce_ms: float |
     return {
         "module_lines": len(text.splitlines()),
         "debounce_ms": 30 if debounce_ms is None else debounce_ms,
+        "pause_between_edits_ms": pause_s * 1e3,
         "open_to_first_diagnostics_ms": round(open_s * 1e3, 1),
         "edits": edits,
         "edit": "a trailing comment changed on one statement line (varying lines)",
@@ -199,9 +202,11 @@ def main() -> int:
     parser.add_argument("--memory-edits", type=int, default=1000, help="edits for the memory curve (default 1000)")
     parser.add_argument("--corpus", default=str(ROOT.parent / "shared" / "corpus" / "rapid"))
     parser.add_argument("--debounce", type=float, default=None, help="the server's pause in ms (default: its own)")
+    parser.add_argument("--pause", type=float, default=100.0,
+                        help="ms between an edit's diagnostics and the next edit (default 100: typing speed)")
     args = parser.parse_args()
     os.chdir(ROOT)
-    result = asyncio.run(latency_and_memory(args.edits, args.memory_edits, args.debounce))
+    result = asyncio.run(latency_and_memory(args.edits, args.memory_edits, args.debounce, args.pause / 1000))
     corpus = Path(args.corpus)
     result["corpus"] = asyncio.run(corpus_first_diagnostics(corpus)) if corpus.is_dir() else "absent"
     print(json.dumps(result, indent=2))

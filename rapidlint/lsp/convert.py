@@ -6,6 +6,7 @@ the unit (UTF-16 unless the client negotiated another) comes from the server.
 
 from __future__ import annotations
 
+import functools
 import os
 from pathlib import Path
 from typing import Callable
@@ -40,8 +41,12 @@ def path_to_uri(path: Path) -> str:
     return "file://" + pathname2url(str(path))
 
 
+@functools.lru_cache(maxsize=8192)
 def absolute(display: str) -> Path:
-    """The resolved path of a display path of a report (relative to the working directory, or absolute)."""
+    """The resolved path of a display path of a report (relative to the working directory, or absolute).
+
+    Cached: the server asks for the same few paths for every finding of every check, and neither its working
+    directory nor the workspace's directories change under it."""
     p = Path(display)
     if not p.is_absolute():
         p = Path.cwd() / p

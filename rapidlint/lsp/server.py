@@ -1,8 +1,9 @@
 """``rapidlint lsp``: the language server (pygls 2, lsprotocol types).
 
 The server is a client of the engine like the CLI and the MCP server. Every change re-checks the structural and
-semantic tiers of the file's task after a short pause (``debounce``, 30 ms unless the client sets
-``initializationOptions.debounce`` in milliseconds) and publishes for every file of the task. The execution tier
+semantic tiers of the file's task and publishes for every file of the task: at once after a quiet spell, else
+after a short pause (``debounce``, 30 ms unless the client sets ``initializationOptions.debounce`` in milliseconds)
+so that a burst of keystrokes is checked once. The execution tier
 runs on open and save when the task's configuration names a cell, in a separate process (see
 :mod:`rapidlint.lsp.exec_worker`) that a newer edit of the task kills: typing never waits for a simulation.
 
@@ -55,7 +56,8 @@ class RapidlintServer(LanguageServer):
         self._exec_results: dict[Path, tuple[str, list[Diagnostic]]] = {}  # file → (text digest, findings)
         self._exec_moves: dict[Path, tuple[str, list[dict]]] = {}  # file → (text digest, simulated moves in it)
         self._published: dict[Path, int | None] = {}
-        self.checks = 0  # number of checks run (tests and the benchmark read it)
+        self.checks = 0  # number of checks run
+        self._last_check = float("-inf")  # loop time the last check ended
 
     # ----------------------------------------------------------------------------------------------- helpers
 
@@ -114,6 +116,7 @@ class RapidlintServer(LanguageServer):
             self.log(f"rapidlint: checking {path} failed: {format_exception(exc)}", lsp.MessageType.Error)
             return set()
         self.checks += 1
+        self._last_check = asyncio.get_event_loop().time()
         if not hasattr(self, "_config_errors"):
             self._config_errors: dict[Path, str] = {}
         if checked.config_error:
@@ -130,11 +133,14 @@ class RapidlintServer(LanguageServer):
         return checked.files
 
     def schedule(self, path: Path) -> None:
+        """Check ``path`` soon: at once after a quiet spell (the first keystroke gets its findings without
+        waiting), after the debounce pause while edits keep coming (a burst of typing is checked once)."""
         loop = asyncio.get_running_loop()
         old = self._pending.pop(path, None)
         if old is not None:
             old.cancel()
-        self._pending[path] = loop.call_later(self.debounce, self.check_now, path)
+        quiet = old is None and loop.time() - self._last_check >= self.debounce
+        self._pending[path] = loop.call_later(0 if quiet else self.debounce, self.check_now, path)
 
     # -------------------------------------------------------------------------------------- execution tier
 

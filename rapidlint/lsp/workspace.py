@@ -75,6 +75,9 @@ class Workspace:
         self.tracebacks: list[str] = []
         self._found: dict[Path, Discovered] = {}
         self._plan_of: dict[Path, TaskPlan] = {}
+        # files whose findings come from every task holding them (a module shared by several programs of a
+        # directory gets only some of its tasks checked when another program's module is edited)
+        self._complete: set[Path] = set()
 
     # ---------------------------------------------------------------------------------------------- buffers
 
@@ -128,7 +131,8 @@ class Workspace:
     def _check(self, path: Path, *, force: bool) -> Checked:
         plan, found = self._plan_for(path)
         known = self.tasks_of.get(path, [])
-        if known and not force and all(info.digest == self._digest(info.files) for info in known):
+        if (known and not force and path in self._complete
+                and all(info.digest == self._digest(info.files) for info in known)):
             return Checked()  # nothing any of its tasks reads has changed
         # the tasks holding the file, and every task that shares a file with them: a module shared by several
         # programs gets the findings of all of them
@@ -137,7 +141,7 @@ class Workspace:
         report = self.linter.lint_discovered(Discovered(plans=[plan], notes=[
             n for n in found.notes if absolute(str(n.path)) in set(map(_resolved, plan.paths))]),
             sources=sources, only=only)
-        return self._take(report)
+        return self._take(report, only)
 
     def check_everything(self) -> set[Path]:
         """Check every task of every workspace folder (workspace diagnostics); returns the files checked."""
@@ -153,8 +157,10 @@ class Workspace:
             out |= self._take(report).files
         return out
 
-    def _take(self, report: Report) -> Checked:
-        """Record the findings, trees and task contexts of a report."""
+    def _take(self, report: Report, only: set[Path] | None = None) -> Checked:
+        """Record the findings, trees and task contexts of a report. With ``only``, the run checked every task
+        holding one of those files, so their findings are complete; another file of those tasks may belong to
+        tasks that were not checked, and keeps its findings if it had complete ones."""
         self.tracebacks.extend(report.tracebacks)
         files = {absolute(p) for p in report.files}
         by_path: dict[Path, list[Diagnostic]] = {f: [] for f in files}
@@ -172,10 +178,16 @@ class Workspace:
             info = TaskInfo(tctx.task.name, members, tctx, self._digest(members), tctx.config)
             for f in members:
                 new_tasks.setdefault(f, []).append(info)
+        updated = set()
         for f in files:
+            complete = only is None or f in only
+            if not complete and f in self._complete:
+                continue  # its other tasks did not change (they do not hold the edited file)
             self.tasks_of[f] = new_tasks.get(f, [])
             self.diagnostics[f] = by_path[f]
-        return Checked(files)
+            (self._complete.add if complete else self._complete.discard)(f)
+            updated.add(f)
+        return Checked(updated)
 
     def _digest(self, files: Iterable[Path]) -> str:
         h = hashlib.blake2b(digest_size=16)
