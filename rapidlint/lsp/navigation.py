@@ -104,7 +104,9 @@ def rename(ls: Any, params: lsp.RenameParams):
     if sym is None or not sym.is_user:
         return None
     if not _NAME.match(params.new_name):
-        raise ValueError(f"{params.new_name!r} is not a RAPID name (a letter, then letters, digits or _, "
+        from pygls.exceptions import JsonRpcInvalidParams
+
+        raise JsonRpcInvalidParams(f"{params.new_name!r} is not a RAPID name (a letter, then letters, digits or _, "
                          "at most 32 characters)")
     changes: dict[str, list[lsp.TextEdit]] = {}
     for pf, name in _occurrences(cur, sym):
@@ -167,6 +169,8 @@ def document_symbols(ls: Any, params: lsp.DocumentSymbolParams):
 def workspace_symbols(ls: Any, params: lsp.WorkspaceSymbolParams):
     query = params.query.lower()
     out = []
+    if not ls.ws.everything_checked:  # the first search reads every task of the workspace, not just the open ones
+        ls.ws.check_everything()
 
     def walk(pf, symbols, container=None):
         for s in symbols:

@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from lsprotocol import types as lsp
+from pygls.exceptions import JsonRpcException
 from pygls.lsp.server import LanguageServer
 
 from rapidlint import __version__
@@ -228,6 +229,8 @@ def _guard(empty: Any = None) -> Callable:
                 return empty
             try:
                 return fn(ls, params)
+            except JsonRpcException:
+                raise  # an answer for the user (an invalid new name), not a server bug
             except Exception as exc:  # noqa: BLE001
                 ls.log(f"rapidlint: {fn.__name__} failed: {format_exception(exc)}", lsp.MessageType.Error)
                 return empty

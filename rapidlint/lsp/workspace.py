@@ -78,6 +78,7 @@ class Workspace:
         # files whose findings come from every task holding them (a module shared by several programs of a
         # directory gets only some of its tasks checked when another program's module is edited)
         self._complete: set[Path] = set()
+        self.everything_checked = False
 
     # ---------------------------------------------------------------------------------------------- buffers
 
@@ -155,6 +156,7 @@ class Workspace:
                 log.error("cannot check %s: %s", root, exc)
                 continue
             out |= self._take(report).files
+        self.everything_checked = True
         return out
 
     def _take(self, report: Report, only: set[Path] | None = None) -> Checked:

@@ -57,6 +57,8 @@ async def test_definition_references_rename(task_dir: Path):
         edit = await client.text_document_rename_async(lsp.RenameParams(_doc(uri), P(10, 5), "total"))
         edits = edit.changes[uri]
         assert len(edits) == 4 and {e.new_text for e in edits} == {"total"}
+        with pytest.raises(Exception, match="not a RAPID name"):
+            await client.text_document_rename_async(lsp.RenameParams(_doc(uri), P(10, 5), "9lives"))
         # a PROC called from another module: the rename reaches both files
         edit = await client.text_document_rename_async(lsp.RenameParams(_doc(uri), P(8, 6), "takePart"))
         assert set(edit.changes) == {uri, path_to_uri((task_dir / "PartLib.mod").resolve())}
