@@ -14,7 +14,7 @@ from typing import Any
 from lsprotocol import types as lsp
 
 from rapidlint.fixes import apply_fixes, fixable_in
-from rapidlint.lsp.convert import absolute, path_to_uri, to_range, uri_to_path
+from rapidlint.lsp.convert import absolute, to_range, uri_to_path
 from rapidlint.report import Report
 
 FIX_ALL_KIND = lsp.CodeActionKind.SourceFixAll + ".rapidlint"

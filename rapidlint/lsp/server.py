@@ -32,7 +32,7 @@ from pygls.exceptions import JsonRpcException
 from pygls.lsp.server import LanguageServer
 
 from rapidlint import __version__
-from rapidlint.diagnostics import Diagnostic, Tier
+from rapidlint.diagnostics import Diagnostic
 from rapidlint.lsp import actions, completion, hover, navigation
 from rapidlint.lsp.convert import absolute, path_to_uri, to_diagnostic, uri_to_path
 from rapidlint.lsp.docs import RuleDocs
@@ -56,7 +56,7 @@ class RapidlintServer(LanguageServer):
         self._exec: dict[Path, asyncio.subprocess.Process] = {}  # task's first file → running simulation
         self._exec_results: dict[Path, tuple[str, list[Diagnostic]]] = {}  # file → (text digest, findings)
         self._exec_moves: dict[Path, tuple[str, list[dict]]] = {}  # file → (text digest, simulated moves in it)
-        self._published: dict[Path, int | None] = {}
+        self._config_errors: dict[Path, str] = {}  # file → why its configuration could not be used
         self.checks = 0  # number of checks run
         self._last_check = float("-inf")  # loop time the last check ended
 
@@ -86,7 +86,7 @@ class RapidlintServer(LanguageServer):
         cached = self._exec_results.get(path)
         if cached is not None and pf is not None and cached[0] == _digest(pf.source.text):
             out.extend(to_diagnostic(d, self.lines_of, self.unit, self.docs.href) for d in cached[1])
-        error = self._config_errors.get(path) if hasattr(self, "_config_errors") else None
+        error = self._config_errors.get(path)
         if error:
             out.insert(0, lsp.Diagnostic(range=lsp.Range(lsp.Position(0, 0), lsp.Position(0, 0)),
                                          message=f"rapidlint could not check this file: {error}",
@@ -118,8 +118,6 @@ class RapidlintServer(LanguageServer):
             return set()
         self.checks += 1
         self._last_check = asyncio.get_event_loop().time()
-        if not hasattr(self, "_config_errors"):
-            self._config_errors: dict[Path, str] = {}
         if checked.config_error:
             if self._config_errors.get(path) != checked.config_error:
                 self.log(f"rapidlint: {checked.config_error}", lsp.MessageType.Error)
