@@ -41,6 +41,8 @@ from rapidlint.lsp.workspace import Workspace, format_exception
 log = logging.getLogger("rapidlint.lsp")
 
 DEFAULT_DEBOUNCE_S = 0.03
+WATCHED = ("**/pyproject.toml", "**/rapidlint.toml", "**/.rapidlint.toml", "**/*.{pgf,PGF}",
+           "**/*.{mod,MOD,modx,MODX,sys,SYS,sysx,SYSX,prg,PRG}")
 
 
 class RapidlintServer(LanguageServer):
@@ -257,6 +259,14 @@ def build_server(*, no_plugins: bool = False, config: str | None = None) -> Rapi
 
     @server.feature(lsp.INITIALIZED)
     def initialized(ls: RapidlintServer, params: lsp.InitializedParams) -> None:
+        workspace_caps = ls.client_capabilities.workspace
+        watched = workspace_caps.did_change_watched_files if workspace_caps else None
+        if watched is not None and watched.dynamic_registration:
+            # configuration files and modules changed outside the editor: re-read, re-form tasks
+            ls.client_register_capability(lsp.RegistrationParams(registrations=[lsp.Registration(
+                id="rapidlint-watched-files", method=lsp.WORKSPACE_DID_CHANGE_WATCHED_FILES,
+                register_options=lsp.DidChangeWatchedFilesRegistrationOptions(watchers=[
+                    lsp.FileSystemWatcher(glob_pattern=pattern) for pattern in WATCHED]))]))
         ls.log(f"rapidlint {__version__}: {len(ls.ws.roots)} workspace folder(s), "
                f"{'pull' if ls.pull else 'push'} diagnostics, positions in {ls.unit}")
 
