@@ -16,6 +16,13 @@ if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.context import ParsedFile, TaskContext
     from rapidlint.source import SourceFile
 
+# How the user provides each core input (for the RL002 message).
+INPUT_HINTS = {
+    "cell": "pass --cell CELL.yaml (or set cell = \"…\" in the configuration)",
+    "io": "pass --io EIO.cfg (or set io = \"…\" in the configuration)",
+    "spec": "pass --spec SPEC (or set spec = \"…\" in the configuration)",
+}
+
 
 @dataclass
 class TaskSummary:
@@ -23,6 +30,35 @@ class TaskSummary:
     discovery: str
     files: list[str]
     robotware: str
+
+
+@dataclass(frozen=True)
+class NotRun:
+    """Rules that did not run because an input they need was missing: run metadata, not a finding (RL002).
+
+    Attributes:
+        input: the missing input (``cell``, ``io``, ``spec`` or a plugin's).
+        what: ``"execution tier"`` when every enabled rule of a tier needed it, else ``"N rules"``.
+        how: how to give the input.
+        rules: the codes of the rules that did not run.
+    """
+
+    input: str
+    what: str
+    how: str
+    rules: tuple[str, ...]
+
+    @property
+    def message(self) -> str:
+        return f"{self.what} skipped (needs {self.input}): {self.how}"
+
+    @property
+    def short(self) -> str:
+        flag = f"--{self.input}" if self.input in INPUT_HINTS else self.input
+        return f"{self.what} (needs {flag})"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"input": self.input, "message": self.message, "rules": list(self.rules)}
 
 
 @dataclass
@@ -39,6 +75,10 @@ class Report:
         tracebacks: tracebacks of internal errors (shown with ``-v``).
         fixed: number of fixes applied (``--fix``).
         parsed: display path → parsed file (syntax tree and syntax problems), for tools built on the engine.
+        not_run: rules skipped for a missing input, once per input (RL002; unless RL002 is ignored).
+        empty_paths: paths given to :meth:`Linter.lint_paths` that yielded no RAPID file and no finding (an empty
+            or mistyped directory): a usage problem, exit status 2.
+        hidden: findings below ``min_severity`` that were dropped, by severity.
     """
 
     diagnostics: list[Diagnostic] = field(default_factory=list)
@@ -50,6 +90,9 @@ class Report:
     tracebacks: list[str] = field(default_factory=list, repr=False)
     fixed: int = 0
     parsed: dict[str, ParsedFile] = field(default_factory=dict, repr=False)
+    not_run: list[NotRun] = field(default_factory=list)
+    empty_paths: list[str] = field(default_factory=list)
+    hidden: dict[str, int] = field(default_factory=dict)
     # The run's rule registry (formats describe exactly the rules that ran), the optional inputs of the first
     # task (cell, spec … as loaded), and every task's context (its cached analyses: symbols, simulation trace).
     registry: Any = field(default=None, repr=False)
@@ -78,6 +121,7 @@ class Report:
             "fixable": len(self.fixable()),
             "fixable_unsafe": len(self.fixable(unsafe=True)) - len(self.fixable()),
             "fixed": self.fixed,
+            "hidden": dict(self.hidden),
         }
 
     def to_json(self) -> dict[str, Any]:
@@ -87,6 +131,7 @@ class Report:
             "diagnostics": [d.to_json() for d in self.diagnostics],
             "summary": self.summary,
             "errors": list(self.errors),
+            "not_run": [n.to_json() for n in self.not_run],
         }
 
     @property
@@ -94,8 +139,9 @@ class Report:
         return bool(self.errors) or any(d.code == "RL001" for d in self.diagnostics)
 
     def exit_code(self, fail_on: str = "error") -> int:
-        """0 clean, 1 findings at or above ``fail_on``, 2 when a rule, analysis or plugin failed."""
-        if self.has_internal_error:
+        """0 clean, 1 findings at or above ``fail_on``, 2 when a rule, analysis or plugin failed or a path given
+        yielded no RAPID file (the exit status of ``rapidlint check``)."""
+        if self.has_internal_error or self.empty_paths:
             return 2
         if fail_on == "never":
             return 0
