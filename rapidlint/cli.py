@@ -30,6 +30,7 @@ commands:
   cell-schema          print the JSON Schema of the cell description (--cell)
   mcp [--root DIR]     serve the Model Context Protocol over stdio (tools: validate_rapid, simulate_rapid, …)
   view --cell CELL PROGRAM...  write a 3-D page of the simulated run (-o run.html; --png FILE for a picture)
+  lsp [--tcp HOST:PORT] serve the Language Server Protocol over stdio, for editors (docs/editors.md)
 
 exit status: 0 clean, 1 findings at or above --fail-on, 2 usage/configuration/internal error
 """
