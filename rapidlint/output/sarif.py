@@ -28,7 +28,7 @@ from rapidlint.diagnostics import Diagnostic, Location
 from rapidlint.output.base import Formatter
 
 if TYPE_CHECKING:  # pragma: no cover
-    from rapidlint.engine import Report
+    from rapidlint.report import Report
 
 SARIF_VERSION = "2.1.0"
 SARIF_SCHEMA_URI = "https://docs.oasis-open.org/sarif/sarif/v2.1.0/errata01/os/schemas/sarif-schema-2.1.0.json"
@@ -228,6 +228,8 @@ def _result(d: Diagnostic, rule_index: int, artifact_index: dict[str, int], root
         "partialFingerprints": {FINGERPRINT_KEY: _fingerprint(d, artifact["uri"], sources, seen)},
         "properties": {"severity": d.severity.value, "tier": d.tier.value, "name": d.name},
     }
+    if d.fix_withheld:
+        result["properties"]["fixWithheld"] = d.fix_withheld
     if d.routine:
         result["locations"][0]["logicalLocations"] = [{"name": d.routine, "kind": "function"}]
     if d.related:
