@@ -17,7 +17,8 @@ How a run goes:
   of the broken text, not news.
 * A rule whose ``requires`` names an input that is not available is skipped; what did not run is recorded once per
   missing input as run metadata (:attr:`Report.not_run`, code ``RL002``: the summary line, JSON and SARIF say
-  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule and its plugin.
+  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule
+  and its plugin.
 * Then: ``per_file_ignores`` and the per-file selection, suppression comments (with ``RL003``/``RL004``),
   de-duplication, sorting, and the ``rapidlint_post_process`` hooks.
 """
@@ -27,18 +28,20 @@ from __future__ import annotations
 import os
 import traceback
 import gc
-from collections import Counter
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
+from rapidlint import call_budget
 from rapidlint.config import Config, ConfigResolver, Overrides
 from rapidlint.context import AnalysisFailed, ParsedFile, RuleContext, TaskContext
-from rapidlint.diagnostics import JSON_FORMAT_VERSION, Diagnostic, Edit, Fix, Location, Related, Severity, Tier
+from rapidlint.diagnostics import Diagnostic, Edit, Fix, Location, Related, Severity, Tier
 from rapidlint.errors import InputError, RapidlintError, UsageError
+from rapidlint.fixes import withhold_fix
 from rapidlint.plugins import PluginHost
+from rapidlint.report import INPUT_HINTS, NotRun, Report, TaskSummary  # re-exported: they lived here
 from rapidlint.rules.base import Rule, Violation
 from rapidlint.source import SourceError, SourceFile
 from rapidlint.suppressions import FileSuppressions
@@ -47,141 +50,8 @@ from rapidlint.task import Discovered, Discoverer, FileNote, Task, TaskPlan, for
 from rapidlint.task_split import FileOutline, SplitNote, TaskShape, split_programs
 
 FAIL_ON_CHOICES = ("error", "warning", "info", "hint", "never")
-
-# How the user provides each core input (for the RL002 message).
-INPUT_HINTS = {
-    "cell": "pass --cell CELL.yaml (or set cell = \"…\" in the configuration)",
-    "io": "pass --io EIO.cfg (or set io = \"…\" in the configuration)",
-    "spec": "pass --spec SPEC (or set spec = \"…\" in the configuration)",
-}
-
-
-# ------------------------------------------------------------------------------------------------- report
-
-
-@dataclass
-class TaskSummary:
-    name: str
-    discovery: str
-    files: list[str]
-    robotware: str
-
-
-@dataclass(frozen=True)
-class NotRun:
-    """Rules that did not run because an input they need was missing: run metadata, not a finding (RL002).
-
-    Attributes:
-        input: the missing input (``cell``, ``io``, ``spec`` or a plugin's).
-        what: ``"execution tier"`` when every enabled rule of a tier needed it, else ``"N rules"``.
-        how: how to give the input.
-        rules: the codes of the rules that did not run.
-    """
-
-    input: str
-    what: str
-    how: str
-    rules: tuple[str, ...]
-
-    @property
-    def message(self) -> str:
-        return f"{self.what} skipped (needs {self.input}): {self.how}"
-
-    @property
-    def short(self) -> str:
-        flag = f"--{self.input}" if self.input in INPUT_HINTS else self.input
-        return f"{self.what} (needs {flag})"
-
-    def to_json(self) -> dict[str, Any]:
-        return {"input": self.input, "message": self.message, "rules": list(self.rules)}
-
-
-@dataclass
-class Report:
-    """The result of a run.
-
-    Attributes:
-        diagnostics: the findings, sorted by path, line, column, tier and code.
-        files: display paths of the files checked (parsed), in discovery order.
-        tasks: the tasks formed.
-        errors: problems outside any file — plugins that failed to load or hooks that raised.
-        sources: display path → source, for formatters that show source lines.
-        skipped: ``(path, reason)`` of files left out silently (shown with ``-v``).
-        tracebacks: tracebacks of internal errors (shown with ``-v``).
-        fixed: number of fixes applied (``--fix``).
-        parsed: display path → parsed file (syntax tree and syntax problems), for tools built on the engine.
-        not_run: rules skipped for a missing input, once per input (RL002; unless RL002 is ignored).
-        empty_paths: paths given to :meth:`Linter.lint_paths` that yielded no RAPID file and no finding (an empty
-            or mistyped directory): a usage problem, exit status 2.
-        hidden: findings below ``min_severity`` that were dropped, by severity.
-    """
-
-    diagnostics: list[Diagnostic] = field(default_factory=list)
-    files: list[str] = field(default_factory=list)
-    tasks: list[TaskSummary] = field(default_factory=list)
-    errors: list[str] = field(default_factory=list)
-    sources: dict[str, SourceFile] = field(default_factory=dict, repr=False)
-    skipped: list[tuple[str, str]] = field(default_factory=list)
-    tracebacks: list[str] = field(default_factory=list, repr=False)
-    fixed: int = 0
-    parsed: dict[str, ParsedFile] = field(default_factory=dict, repr=False)
-    not_run: list[NotRun] = field(default_factory=list)
-    empty_paths: list[str] = field(default_factory=list)
-    hidden: dict[str, int] = field(default_factory=dict)
-    # The run's rule registry (formats describe exactly the rules that ran), the optional inputs of the first
-    # task (cell, spec … as loaded), and every task's context (its cached analyses: symbols, simulation trace).
-    registry: Any = field(default=None, repr=False)
-    inputs: Mapping[str, Any] = field(default_factory=dict, repr=False)
-    contexts: list[TaskContext] = field(default_factory=list, repr=False)
-
-    def counts_by_severity(self) -> dict[str, int]:
-        counts = Counter(d.severity.value for d in self.diagnostics)
-        return {s.value: counts.get(s.value, 0) for s in Severity}
-
-    def counts_by_code(self) -> dict[str, int]:
-        return dict(sorted(Counter(d.code for d in self.diagnostics).items()))
-
-    def fixable(self, *, unsafe: bool = False) -> list[Diagnostic]:
-        return [d for d in self.diagnostics
-                if d.fix is not None and (unsafe or d.fix.applicability == "safe")]
-
-    @property
-    def summary(self) -> dict[str, Any]:
-        return {
-            "files": len(self.files),
-            "tasks": len(self.tasks),
-            "diagnostics": len(self.diagnostics),
-            "by_severity": self.counts_by_severity(),
-            "by_code": self.counts_by_code(),
-            "fixable": len(self.fixable()),
-            "fixable_unsafe": len(self.fixable(unsafe=True)) - len(self.fixable()),
-            "fixed": self.fixed,
-            "hidden": dict(self.hidden),
-        }
-
-    def to_json(self) -> dict[str, Any]:
-        """The JSON contract of ``--output-format json`` (validated by ``rapidlint/output/json_schema.json``)."""
-        return {
-            "version": JSON_FORMAT_VERSION,
-            "diagnostics": [d.to_json() for d in self.diagnostics],
-            "summary": self.summary,
-            "errors": list(self.errors),
-            "not_run": [n.to_json() for n in self.not_run],
-        }
-
-    @property
-    def has_internal_error(self) -> bool:
-        return bool(self.errors) or any(d.code == "RL001" for d in self.diagnostics)
-
-    def exit_code(self, fail_on: str = "error") -> int:
-        """0 clean, 1 findings at or above ``fail_on``, 2 when a rule, analysis or plugin failed or a path given
-        yielded no RAPID file (the exit status of ``rapidlint check``)."""
-        if self.has_internal_error or self.empty_paths:
-            return 2
-        if fail_on == "never":
-            return 0
-        threshold = Severity(fail_on)
-        return 1 if any(d.severity.rank >= threshold.rank for d in self.diagnostics) else 0
+#: Wall-clock limit of one third-party rule on one file or task: a rule that hangs becomes RL001 naming its plugin.
+PLUGIN_RULE_TIME_LIMIT_S = float(os.environ.get("RAPIDLINT_PLUGIN_TIME_LIMIT", "60") or 60)
 
 
 @dataclass
@@ -214,18 +84,29 @@ class Linter:
             files is shared out to forked worker processes (POSIX only; see :mod:`rapidlint.parallel`): the
             findings are the same, but :attr:`Report.parsed`, :attr:`Report.contexts` and ``Session.tasks`` then
             hold only what this process checked itself. Do not ask for several from a multi-threaded program.
+        tiers: run only the rules of these tiers (the meta tier always runs); None runs every tier. A rule left
+            out this way is not reported as skipped (``RL002``). The language server checks the structural and
+            semantic tiers while the user types and the execution tier apart.
+        reuse_parses: keep the syntax tree of each file and reuse it while the file's text is the same (one tree
+            per path: the memory stays that of the files last seen). For long-lived clients that lint the same
+            files again and again (the language server); a one-shot run gains nothing from it.
     """
 
     def __init__(self, *, host: PluginHost | None = None, config: Config | str | Path | None = None,
                  overrides: Overrides | None = None, inputs: Mapping[str, Any] | None = None,
-                 no_plugins: bool = False, verbose: bool = False, jobs: int = 1):
+                 no_plugins: bool = False, verbose: bool = False, jobs: int = 1,
+                 tiers: Iterable[Tier] | None = None, reuse_parses: bool = False):
         self.host = host or PluginHost(third_party=False if no_plugins else None)
         self.resolver = ConfigResolver(self.host.registry, self.host.config_models, config=config,
                                        overrides=overrides)
         self.given_inputs = dict(inputs or {})
         self.verbose = verbose
         self.jobs = jobs
+        self.tiers = frozenset(tiers) if tiers is not None else None
+        self._config_args = (config, overrides)
         self._catalogs: dict[str, Any] = {}
+        # display path -> (source, parse result) of the text last parsed there (reuse_parses)
+        self.parses: dict[str, tuple[SourceFile, Any]] | None = {} if reuse_parses else None
 
     @property
     def registry(self):
@@ -243,6 +124,40 @@ class Linter:
         run = _Run(self, paths, sources or {})
         with _without_cyclic_gc():
             return run.execute()
+
+    def discover(self, paths: Sequence[str | Path]) -> Discovered:
+        """The task plans for ``paths`` as a run would form them (configuration tasks, backups, ``.pgf`` files,
+        directories), without reading any RAPID file. With :meth:`lint_discovered`, a client that knows the
+        workspace (the language server) re-checks just the task(s) of one file."""
+        return self._discoverer().discover([Path(p) for p in paths])
+
+    def lint_discovered(self, found: Discovered, *, sources: Mapping[Path, SourceFile] | None = None,
+                        only: Iterable[str | Path] | None = None) -> Report:
+        """Lint the task plans of ``found`` (from :meth:`discover`, possibly a subset of its plans).
+
+        ``sources`` replaces the on-disk text of files as in :meth:`lint_paths` (an editor's unsaved buffers).
+        ``only`` checks just the tasks holding one of these files: a directory of independent programs is one plan
+        that is split into tasks after parsing, and an edit in one program cannot change the others' findings.
+        The report then lists only the files of the tasks checked.
+        """
+        paths = sorted({p for plan in found.plans for p in plan.paths}, key=str)
+        run = _Run(self, paths, sources or {})
+        if only is not None:
+            run.only = {_resolve(Path(p)) for p in only}
+        with _without_cyclic_gc():
+            return run.execute(found=found)
+
+    def reload_config(self) -> None:
+        """Forget the configurations read so far (a configuration file changed): the next run reads them again."""
+        config, overrides = self._config_args
+        self.resolver = ConfigResolver(self.host.registry, self.host.config_models, config=config,
+                                       overrides=overrides)
+
+    def _discoverer(self) -> Discoverer:
+        host = self.host
+        hook_ignore = host.ignore_file if host.pm.hook.rapidlint_ignore_file.get_hookimpls() else None
+        hook_extra = host.discover_files if host.pm.hook.rapidlint_discover_files.get_hookimpls() else None
+        return Discoverer(self.resolver.for_path, hook_ignore, hook_extra)
 
     def lint_source(self, text: str | bytes, path: str = "<stdin>") -> Report:
         """Lint one module given as text; ``path`` is used for messages and to find the configuration."""
@@ -365,10 +280,11 @@ class _Run:
         self._rules: dict[type[Rule], Rule] = {}
         self._contexts: dict[int, TaskContext] = {}
         self.enabled_anywhere: set[str] = set()
+        self.only: set[Path] | None = None  # check only the tasks holding one of these files (lint_discovered)
 
     # ---------------------------------------------------------------------------------------------- overall
 
-    def execute(self, stdin: SourceFile | None = None) -> Report:
+    def execute(self, stdin: SourceFile | None = None, found: Discovered | None = None) -> Report:
         base_path = Path(stdin.path) if stdin is not None and stdin.path != "<stdin>" else (
             self.paths[0] if self.paths else None)
         session = Session(self.host, list(self.paths), self.resolver.for_path(base_path), self.linter.verbose)
@@ -378,7 +294,7 @@ class _Run:
             self._stdin_task(stdin)
             diagnostics = self._check_tasks()
         else:
-            found = self._find()
+            found = self._find(found)
             workers = 1
             if self.linter.jobs != 1 and sum(len(plan.paths) for plan in found.plans) > 1:
                 from rapidlint import parallel  # only for runs that may be shared out
@@ -391,6 +307,10 @@ class _Run:
                 self._form_tasks(found)
                 diagnostics = self._check_tasks()
         session.tasks = self.tasks
+        if self.only is not None:
+            kept = {f.path for t in self.tasks for f in t.files}
+            self.report.files = [p for p in self.report.files if p in kept]
+            diagnostics = [d for d in diagnostics if d.location.path in kept or d.code == "RL002"]
         diagnostics = self._not_run_to_metadata(diagnostics)
         diagnostics = self._severities(diagnostics, stdin)
         diagnostics = self.host.post_process(diagnostics, session)
@@ -443,18 +363,19 @@ class _Run:
                 continue
             by_path = {f.path: f for f in files}
             for shape, config, robotware in self._shape_tasks(plan, [FileOutline.of(f) for f in files]):
+                if self.only is not None and not any(_resolve(Path(by_path[p].source.path)) in self.only
+                                                     for p in shape.paths):
+                    continue
                 task = Task(shape.name, [by_path[p] for p in shape.paths], shape.entry, shape.discovery, shape.shared,
                             robotware, shape.root)
                 self.tasks.append(task)
                 self.task_configs[id(task)] = config
 
-    def _find(self) -> Discovered:
-        """Task plans for the run's paths; discovery's own findings and silent skips are recorded."""
-        hook_ignore = self.host.ignore_file if self.host.pm.hook.rapidlint_ignore_file.get_hookimpls() else None
-        hook_extra = (self.host.discover_files if self.host.pm.hook.rapidlint_discover_files.get_hookimpls()
-                      else None)
-        discoverer = Discoverer(self.resolver.for_path, hook_ignore, hook_extra)
-        found = discoverer.discover(self.paths)
+    def _find(self, found: Discovered | None = None) -> Discovered:
+        """Task plans for the run's paths (or those given); discovery's own findings and silent skips are
+        recorded."""
+        if found is None:
+            found = self.linter._discoverer().discover(self.paths)
         for path, reason in found.skipped:
             self.report.skipped.append((_display(path), reason))
         for note in found.notes:
@@ -510,6 +431,14 @@ class _Run:
     def _parse(self, source: SourceFile, display: str) -> ParsedFile | None:
         from rapidlint.syntax import parse
 
+        parses = self.linter.parses
+        cached = parses.get(display) if parses is not None else None
+        if cached is not None and cached[0].text == source.text and cached[0].encoding == source.encoding:
+            source, result = cached  # the same text: its tree (whose spans index that source's lines)
+            self.report.sources[display] = source
+            pf = ParsedFile(display, source, result.program, list(result.problems))
+            self.report.parsed[display] = pf
+            return pf
         self.report.sources[display] = source
         try:
             result = parse(source)
@@ -517,6 +446,8 @@ class _Run:
             self._internal_error(_file_location(display), f"the parser crashed on this file: "
                                  f"{type(exc).__name__}: {exc}; the file was not checked")
             return None
+        if parses is not None:
+            parses[display] = (source, result)
         pf = ParsedFile(display, source, result.program, list(result.problems))
         self.report.parsed[display] = pf
         return pf
@@ -572,7 +503,9 @@ class _Run:
         return self._filter()
 
     def _checked_rules(self) -> list[type[Rule]]:
-        return [r for r in self.registry.rules if r.check is not Rule.check]
+        tiers = self.linter.tiers
+        return [r for r in self.registry.rules if r.check is not Rule.check
+                and (tiers is None or r.tier is Tier.meta or r.tier in tiers)]
 
     def _tiers(self, rules: list[type[Rule]]) -> list[Tier]:
         return sorted({r.tier for r in rules}, key=lambda t: t.order)
@@ -638,9 +571,25 @@ class _Run:
         return inputs
 
     def _check(self, rule_cls: type[Rule], ctx: RuleContext, task: Task) -> None:
+        call_budget.poll()
+        plugin = self.registry.plugin_of(rule_cls)
+        third_party = not self.host._info(plugin).core
         try:
-            violations = list(ctx.rule.check(ctx) or ())
+            # A third-party rule runs under a time limit (the core's own rules are bounded by design), and its
+            # SystemExit is its failure, not the run's exit status.
+            with call_budget.time_limit(PLUGIN_RULE_TIME_LIMIT_S if third_party else 0):
+                violations = list(ctx.rule.check(ctx) or ())
             diagnostics = [self._to_diagnostic(rule_cls, v, ctx) for v in violations]
+        except (SystemExit, call_budget.TimeLimitExceeded) as exc:
+            if not third_party and not isinstance(exc, SystemExit):
+                raise
+            where = ctx.file.path if ctx.file is not None else f"task {task.name}"
+            what = (f"did not finish within {PLUGIN_RULE_TIME_LIMIT_S:g} s" if isinstance(exc, call_budget.TimeLimitExceeded)
+                    else f"raised SystemExit({exc.code!r})")
+            self._internal_error((ctx.file or task.files[0]).location(None),
+                                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) {what} on {where}; "
+                                 "it was stopped and the run went on")
+            return
         except AnalysisFailed as failed:
             key = (id(task), failed.label)
             entry = self.failed_analyses.setdefault(key, (failed, [], task))
@@ -651,7 +600,6 @@ class _Run:
             raise
         except Exception as exc:  # noqa: BLE001 - one rule's bug must not stop the others
             where = ctx.file.path if ctx.file is not None else f"task {task.name}"
-            plugin = self.registry.plugin_of(rule_cls)
             self._internal_error(
                 (ctx.file or task.files[0]).location(None),
                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) crashed on {where}: "
@@ -787,7 +735,7 @@ class _Run:
                 key = (d.code, d.location, d.message)
                 if key not in seen:
                     seen.add(key)
-                    out.append(d)
+                    out.append(withhold_fix(d, pf) if d.fix is not None else d)
         # files that have suppressions but no findings at all
         for path, pf in files.items():
             if path in by_path or not FileSuppressions.has_directives(pf.source.text):
@@ -797,7 +745,7 @@ class _Run:
             sup = FileSuppressions(pf, self.registry)
             ran = frozenset(self.ran.get(path, set())) | frozenset(
                 r.code for r in self.registry.rules if r.tier is Tier.meta)
-            out.extend(d for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
+            out.extend(withhold_fix(d, pf) for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
         return out
 
 

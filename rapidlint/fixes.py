@@ -6,7 +6,9 @@ only when asked.
 
 Syntax errors: rule fixes are computed on a syntax tree, which is partial in a file with syntax problems, so such a
 file only receives the parser's own repairs (the edits its syntax problems carry, e.g. a missing ``;``). Once it
-parses cleanly, the other fixes follow in the next pass. A file whose new text cannot be written in its encoding
+parses cleanly, the other fixes follow in the next pass. The engine takes every other fix off the findings of such a
+file and says why and where (:func:`withhold_fix`, ``Diagnostic.fix_withheld``), so that the ``[*]`` marks and the
+counts are what ``--fix`` really does. A file whose new text cannot be written in its encoding
 (a Latin-1 module receiving a character outside Latin-1) keeps its old text.
 """
 
@@ -40,12 +42,65 @@ class FixResult:
         return "".join(unified_diff(original, new) for original, new in self.changed.values())
 
     def write(self) -> list[str]:
-        """Write the changed files in their original encoding (BOM kept); returns the paths written."""
+        """Write the changed files in their original encoding (BOM kept); returns the paths written.
+
+        Files that could not be written safely are left as they are and listed in :attr:`not_written`."""
         written = []
+        self.not_written = []
         for path, (original, new) in self.changed.items():
-            Path(path).write_bytes(encode_like(original, new))
-            written.append(path)
+            problem = write_if_unchanged(Path(path), original.raw, encode_like(original, new))
+            if problem is None:
+                written.append(path)
+            else:
+                self.not_written.append((path, problem))
         return written
+
+    not_written: list[tuple[str, str]] = field(default_factory=list)
+
+
+def write_if_unchanged(path: Path, expected: bytes, new: bytes) -> str | None:
+    """Replace ``path`` by ``new`` only if it still holds ``expected`` (what the fixes were computed on); None on
+    success, else why not.
+
+    The new text goes to a temporary file in the same directory, which is renamed over the original (atomic: a
+    reader sees the old file or the new one), after checking again that the file on disk is unchanged — an edit
+    saved while rapidlint ran is kept, not overwritten. A link is followed: the file it points at is replaced.
+    """
+    import hashlib
+    import os
+    import tempfile
+
+    target = path.resolve()
+
+    def unchanged() -> bool:
+        try:
+            return hashlib.sha256(target.read_bytes()).digest() == hashlib.sha256(expected).digest()
+        except OSError:
+            return False
+
+    if not unchanged():
+        return "the file changed since it was read (an edit saved during the run?); not fixed, run again"
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".rapidlint-fix")
+        with os.fdopen(fd, "wb") as f:
+            f.write(new)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, target.stat().st_mode & 0o7777)
+        if not unchanged():
+            return "the file changed while the fix was written; not fixed, run again"
+        os.replace(tmp, target)
+        tmp = None
+    except OSError as exc:
+        return f"cannot be written: {exc.strerror or exc}; not fixed"
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+    return None
 
 
 def fixable_in(report: "Report", *, unsafe: bool) -> dict[str, list[Fix]]:
@@ -61,6 +116,23 @@ def fixable_in(report: "Report", *, unsafe: bool) -> dict[str, list[Fix]]:
             continue
         out.setdefault(d.location.path, []).append(d.fix)
     return out
+
+
+def withhold_fix(d: Diagnostic, pf: "ParsedFile | None") -> Diagnostic:
+    """``d`` without its fix when ``--fix`` will not apply it, with the reason in ``fix_withheld``; else ``d``.
+
+    The same test as :func:`fixable_in`: in a file with a syntax problem only the parser's own repairs are applied
+    (a rule's fix would be made on a partial tree). Saying so on the finding keeps the ``[*]`` marks and the
+    fixable counts of every format equal to what ``--fix`` does.
+    """
+    if d.fix is None or pf is None or not pf.problems or _is_syntax_repair(d, pf):
+        return d
+    first = pf.problems[0]
+    loc = pf.location(first.span)
+    more = len(pf.problems) - 1
+    reason = (f"the file has a syntax error at {loc.line}:{loc.column} ({first.message})"
+              + (f" and {more} more" if more else "") + "; fixes are applied only to files that parse")
+    return d.model_copy(update={"fix": None, "fix_withheld": reason})
 
 
 def _is_syntax_repair(d: Diagnostic, pf: "ParsedFile") -> bool:
