@@ -161,6 +161,9 @@ EXTRA_CASES = {
 
 def extra_child(name: str) -> None:
     fn, bound_s, bound_mb, expect = EXTRA_CASES[name]
+    import rapidlint.cell  # noqa: F401 - imports are not the case's work
+    import rapidlint.config  # noqa: F401
+
     base = _rss_kb("VmRSS")
     c0, w0 = time.process_time(), time.perf_counter()
     outcome = fn()

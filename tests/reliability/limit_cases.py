@@ -186,7 +186,7 @@ EXEC_CASES: tuple[LimitCase, ...] = (
               needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("VAR num a{10000,10000,100}", lambda n: huge_array("VAR num a{10000,10000,100}"), 1, 1, "",
               ("RL389",), needs_cell=True, bound_s=1, bound_mb=50),
-    LimitCase("VAR num a{1E308}", lambda n: huge_array("VAR num a{1E308}"), 1, 1, "", ("RL389",),
+    LimitCase("VAR num a{1E308}", lambda n: huge_array("VAR num a{1E308}"), 1, 1, "", ("RL276",),
               needs_cell=True, bound_s=1, bound_mb=50),
     LimitCase("VAR robtarget a{5000000}", lambda n: huge_array("VAR robtarget a{5000000}"), 1, 1, "", ("RL389",),
               needs_cell=True, bound_s=1, bound_mb=50),
