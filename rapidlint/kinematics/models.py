@@ -256,8 +256,10 @@ def list_robots() -> list[RobotModel]:
 
 
 def _looks_like_path(s: str) -> bool:
-    # Decided on the name alone: asking the filesystem would tell whoever wrote the cell which paths exist.
-    return s.lower().endswith(MODEL_SUFFIXES) or "\\" in s or "/" in s
+    # Decided on the name alone: asking the filesystem would tell whoever wrote the cell which paths exist (and
+    # `model: /dev/zero` was read until memory ran out). ABB's names contain '/' (IRB 1200-5/0.9), so a path
+    # names a model file by its suffix; `robot.model_file` takes any path.
+    return s.lower().endswith(MODEL_SUFFIXES) or "\\" in s
 
 
 _file_cache: dict[Path, RobotModel] = {}

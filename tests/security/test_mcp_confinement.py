@@ -87,12 +87,15 @@ def test_cell_robot_model_is_not_read_outside_the_root(world):
     cell = (root / "cells" / "seed.yaml").read_text()
     import re
 
+    cell = re.sub(r"(?m)^\s*moc_cfg:.*\n", "", cell)  # its ../cfg/MOC.cfg is outside an inline cell's root
     for target in (outside / "model.yaml", Path("/dev/zero"), Path("/etc/hostname")):
         text = re.sub(r"(?m)^(\s*)model:.*$", lambda m: f"{m.group(1)}model: {target}", cell, count=1)
         t0 = time.monotonic()
         out = _outcome(tools.validate_rapid, source=PROGRAM, cell=text)
         assert time.monotonic() - t0 < 30  # /dev/zero used to be read until memory ran out
-        assert SECRET not in out and out.startswith("error: ") and "outside the server root" in out, out
+        assert SECRET not in out and out.startswith("error: "), out
+        # a model file (by its suffix) is refused as outside the root; other names are not paths at all
+        assert ("outside the server root" if target.suffix == ".yaml" else "unknown robot model") in out, out
 
 
 def test_pgf_listing_modules_outside_the_root_is_not_followed(world):
