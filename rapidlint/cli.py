@@ -17,7 +17,7 @@ import os
 import sys
 from typing import Any, Sequence
 
-COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp", "view", "init")
+COMMANDS = ("check", "rule", "rules", "plugins", "cell-schema", "mcp", "view", "init", "lsp")
 SEVERITIES = ("error", "warning", "info", "hint", "never")
 RAPID_NAMES = ("*.mod", "*.modx", "*.sys", "*.sysx", "*.prg", "*.pgf")
 
@@ -31,6 +31,7 @@ commands:
   mcp [--root DIR]     serve the Model Context Protocol over stdio (tools: validate_rapid, simulate_rapid, …)
   view --cell CELL PROGRAM...  write a 3-D page of the simulated run (-o run.html; --png FILE for a picture)
   init                 write a commented starter configuration ([tool.rapidlint] in pyproject.toml)
+  lsp [--tcp HOST:PORT] serve the Language Server Protocol over stdio, for editors (docs/editors.md)
 
 exit status: 0 clean, 1 findings at or above --fail-on, 2 usage/configuration/internal error
 """
@@ -122,6 +123,11 @@ def build_parser() -> argparse.ArgumentParser:
     mcp.add_argument("--root", default=".", help="the only directory whose files the tools may read (default: .)")
     mcp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
     _add_view(sub)
+    lsp = sub.add_parser("lsp", help="serve the Language Server Protocol over stdio (for editors)")
+    lsp.add_argument("--tcp", metavar="HOST:PORT", help="listen on a TCP port instead of stdio (for debugging)")
+    lsp.add_argument("--no-plugins", action="store_true", help="do not load third-party plugins")
+    lsp.add_argument("--config", metavar="FILE", help="use this configuration file for every file")
+    lsp.add_argument("--log", metavar="FILE", help="write the server's log to FILE")
     return parser
 
 
@@ -178,7 +184,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     verbose = getattr(args, "verbose", False)
     _skip_final_collection()
-    if args.command != "mcp":  # the server runs for long: its start-up does not matter
+    if args.command not in ("mcp", "lsp"):  # the servers run for long: their start-up does not matter
         _START_UP.pause_collector()
     try:
         return _dispatch(args)
@@ -279,6 +285,14 @@ def _dispatch(args: argparse.Namespace) -> int:
         from rapidlint.view.command import run as view
 
         return view(args)
+    if command == "lsp":
+        from rapidlint.lsp import main as lsp_main  # the LSP stack loads for this command only
+
+        argv = ["--no-plugins"] if args.no_plugins else []
+        for flag, value in (("--tcp", args.tcp), ("--config", args.config), ("--log", args.log)):
+            if value:
+                argv += [flag, value]
+        return lsp_main(argv)
     raise AssertionError(command)  # pragma: no cover
 
 
@@ -434,7 +448,10 @@ def _finish_fix(args, result, formatter, fail_on: str, *, stdin: bool, original:
         sys.stdout.flush()
         return _output(args, report, formatter, fail_on, stdin=True, stream=sys.stderr)
     result.write()
-    return _output(args, report, formatter, fail_on, stdin=False)
+    for path, problem in result.not_written:  # reported, and the other files are still written
+        _err(f"{path}: {problem}")
+    code = _output(args, report, formatter, fail_on, stdin=False)
+    return 2 if result.not_written else code
 
 
 def _write(text: str, output_file: str | None, stream) -> None:

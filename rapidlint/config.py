@@ -147,6 +147,7 @@ class Config(BaseModel):
     _prefix: str = PrivateAttr(default="")
     _text: str = PrivateAttr(default="")
     _bound: "BoundConfig | None" = PrivateAttr(default=None)
+    _from_command_line: frozenset[str] = PrivateAttr(default=frozenset())  # keys an Overrides set
 
     @field_validator("robotware", mode="before")
     @classmethod
@@ -230,8 +231,14 @@ class Config(BaseModel):
                 update[key] = str(value) if key in ("io", "cell", "spec") else value
         new = self.model_copy(update=update)
         new._path, new._root, new._prefix, new._text = self._path, self._root, self._prefix, self._text
+        new._from_command_line = self._from_command_line | frozenset(update)
         new._bound = None
         return new
+
+    def named_by_file(self, key: str) -> bool:
+        """True when ``key`` (``cell``, ``io``, ``spec``) comes from the configuration file, not the command line:
+        then the file it names must lie in the project tree (:func:`rapidlint.task.config_tree`)."""
+        return key not in self._from_command_line and bool(self._path) and not self._path.startswith("<")
 
     # ------------------------------------------------------------------------------------------------ errors
 
@@ -342,20 +349,17 @@ def load_config(path: str | Path) -> Config:
 
     A ``pyproject.toml`` without ``[tool.rapidlint]`` gives the defaults (rooted at its directory).
     """
-    import tomllib
+
+    from rapidlint import safe_read
 
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = safe_read.read_text(p)
     except FileNotFoundError:
         raise ConfigError("configuration file not found", path=str(p)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"cannot read configuration file: {exc}", path=str(p)) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        line = _toml_error_line(str(exc))
-        raise ConfigError(f"invalid TOML: {exc}", path=str(p), line=line) from None
+    data = parse_toml(text, str(p))
     prefix = ""
     if p.name == "pyproject.toml":
         data = data.get("tool", {}).get("rapidlint", {})
@@ -363,6 +367,28 @@ def load_config(path: str | Path) -> Config:
         if not isinstance(data, dict):
             raise ConfigError("must be a table", path=str(p), key="tool.rapidlint")
     return config_from_dict(data, path=str(p), root=p.resolve().parent, prefix=prefix, text=text)
+
+
+def parse_toml(text: str, path: str) -> dict[str, Any]:
+    """TOML text as a dict; too large, too deeply nested or invalid text is a :class:`ConfigError` naming the
+    file and line (``tomllib`` itself recurses per level: 20 000 levels were a ``RecursionError``)."""
+    import tomllib
+
+    from rapidlint.text_limits import nesting_problem, size_problem
+
+    too_big = size_problem(text)
+    if too_big:
+        raise ConfigError(f"the configuration is {too_big}", path=path)
+    deep = nesting_problem(text)
+    if deep:
+        raise ConfigError(f"the TOML is {deep[0]}; a configuration is far flatter", path=path, line=deep[1])
+    try:
+        return tomllib.loads(text)
+    except RecursionError:
+        raise ConfigError("the TOML is nested too deeply", path=path) from None
+    except tomllib.TOMLDecodeError as exc:
+        line = _toml_error_line(str(exc))
+        raise ConfigError(f"invalid TOML: {exc}", path=path, line=line) from None
 
 
 def config_from_dict(data: dict[str, Any], *, path: str | None = None, root: Path | None = None, prefix: str = "",
@@ -468,8 +494,10 @@ def find_config_file(directory: Path) -> Path | None:
 
 
 def _has_rapidlint_table(path: Path) -> bool:
+    from rapidlint import safe_read
+
     try:
-        text = path.read_text(encoding="utf-8", errors="replace")
+        text = safe_read.read_text(path, errors="replace")
     except OSError:
         return False
     return re.search(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", text, re.MULTILINE) is not None
@@ -530,54 +558,114 @@ class ConfigResolver:
 # -------------------------------------------------------------------------------------------------- globs
 
 
-_GLOB_CACHE: dict[str, re.Pattern[str]] = {}
+_GLOB_CACHE: dict[str, "_Glob"] = {}
 
 
 def glob_match(pattern: str, relpath: str) -> bool:
     """Match a posix relative path against a glob (``**`` spans directories; ``*``, ``?``, ``[..]`` do not).
 
     A pattern without ``/`` matches the file name alone. Matching ignores case: RAPID files come from Windows
-    tools that spell suffixes either way.
+    tools that spell suffixes either way. The matcher simulates the pattern as a set of positions over the text
+    (no backtracking), so time is at most pattern length × path length: ``"*a" * 25 + "*b"`` on a long name no
+    longer takes exponential time as a translated regular expression did.
     """
     pattern = pattern.strip()
     if pattern.startswith("./"):
         pattern = pattern[2:]
     target = relpath if "/" in pattern.rstrip("/") else relpath.rsplit("/", 1)[-1]
-    rx = _GLOB_CACHE.get(pattern)
-    if rx is None:
-        rx = _GLOB_CACHE[pattern] = re.compile(_glob_regex(pattern.rstrip("/")), re.IGNORECASE)
-    return rx.fullmatch(target) is not None
+    compiled = _GLOB_CACHE.get(pattern)
+    if compiled is None:
+        if len(_GLOB_CACHE) > 4096:  # patterns come from configurations (and MCP calls): keep the cache bounded
+            _GLOB_CACHE.clear()
+        compiled = _GLOB_CACHE[pattern] = _Glob(pattern.rstrip("/"))
+    return compiled.match(target)
 
 
-def _glob_regex(pattern: str) -> str:
-    out = []
-    i = 0
-    while i < len(pattern):
-        c = pattern[i]
-        if pattern.startswith("**/", i):
-            out.append("(?:.*/)?")
-            i += 3
-        elif pattern.startswith("**", i):
-            out.append(".*")
-            i += 2
-        elif c == "*":
-            out.append("[^/]*")
-            i += 1
-        elif c == "?":
-            out.append("[^/]")
-            i += 1
-        elif c == "[":
-            j = pattern.find("]", i + 1)
-            if j == -1:
-                out.append(re.escape(c))
+class _Glob:
+    """A glob as a list of tokens, matched by advancing the set of reachable pattern positions over the text."""
+
+    # token kinds
+    LIT, ONE, STAR, DSTAR, DSTAR_SLASH, CLASS = range(6)
+
+    def __init__(self, pattern: str):
+        self.tokens: list[tuple[int, object]] = []
+        p = pattern.lower()
+        i = 0
+        while i < len(p):
+            if p.startswith("**/", i):
+                self.tokens.append((self.DSTAR_SLASH, None))
+                i += 3
+            elif p.startswith("**", i):
+                self.tokens.append((self.DSTAR, None))
+                i += 2
+            elif p[i] == "*":
+                self.tokens.append((self.STAR, None))
                 i += 1
-            else:
-                body = pattern[i + 1 : j]
-                if body.startswith("!"):
-                    body = "^" + body[1:]
-                out.append("[" + body.replace("\\", "\\\\") + "]")
+            elif p[i] == "?":
+                self.tokens.append((self.ONE, None))
+                i += 1
+            elif p[i] == "[" and p.find("]", i + 2 if p.startswith("[!", i) or p.startswith("[^", i) else i + 1) != -1:
+                negate = p[i + 1] in "!^"
+                body_start = i + 2 if negate else i + 1
+                j = p.find("]", body_start + 1 if p[body_start:body_start + 1] == "]" else body_start)
+                body = p[body_start:j]
+                ranges = []
+                k = 0
+                while k < len(body):
+                    if k + 2 < len(body) and body[k + 1] == "-":
+                        ranges.append((body[k], body[k + 2]))  # a reversed range (z-a) matches nothing
+                        k += 3
+                    else:
+                        ranges.append((body[k], body[k]))
+                        k += 1
+                self.tokens.append((self.CLASS, (negate, tuple(ranges))))
                 i = j + 1
-        else:
-            out.append(re.escape(c))
-            i += 1
-    return "".join(out)
+            else:
+                self.tokens.append((self.LIT, p[i]))
+                i += 1
+
+    def _closure(self, states: set[int]) -> set[int]:
+        """Add the positions reachable without consuming text (wildcards that match nothing)."""
+        stack = list(states)
+        while stack:
+            i = stack.pop()
+            if i < len(self.tokens) and self.tokens[i][0] in (self.STAR, self.DSTAR, self.DSTAR_SLASH) \
+                    and i + 1 not in states:
+                states.add(i + 1)
+                stack.append(i + 1)
+        return states
+
+    def match(self, text: str) -> bool:
+        tokens = self.tokens
+        end = len(tokens)
+        states = self._closure({0})
+        for c in text.lower():
+            nxt: set[int] = set()
+            for i in states:
+                if i == end:
+                    continue
+                kind, arg = tokens[i]
+                if kind == self.LIT:
+                    if c == arg:
+                        nxt.add(i + 1)
+                elif kind == self.ONE:
+                    if c != "/":
+                        nxt.add(i + 1)
+                elif kind == self.STAR:
+                    if c != "/":
+                        nxt.add(i)
+                elif kind == self.DSTAR:
+                    nxt.add(i)
+                elif kind == self.DSTAR_SLASH:
+                    nxt.add(i)
+                    if c == "/":
+                        nxt.add(i + 1)
+                else:  # CLASS
+                    negate, ranges = arg
+                    hit = any(lo <= c <= hi for lo, hi in ranges)
+                    if hit != negate and c != "/":
+                        nxt.add(i + 1)
+            if not nxt:
+                return False
+            states = self._closure(nxt)
+        return end in states

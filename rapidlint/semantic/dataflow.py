@@ -34,37 +34,22 @@ out-of-bounds, absent optional parameters); :func:`task_dataflow` computes each 
 
 from __future__ import annotations
 
-import bisect
-import re
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from rapidlint.semantic import absvalues as av
-from rapidlint.semantic.absvalues import Range, Token
-from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes, \
-    iter_statements, routine_bodies, written_arguments
+from rapidlint.semantic import dataflow_calls as calls_mod
+from rapidlint.semantic.absvalues import Range
+from rapidlint.semantic.dataflow_eval import At, Evaluator, Fact, State, base_ref, call_writes, strip_parens
+from rapidlint.semantic.flow import ENDS_CYCLE, RAISING_CALLS, MAX_DEPTH, is_true_literal, iter_nodes
 from rapidlint.semantic.types import task_types
-from rapidlint.semantic.values import UNKNOWN, _index, is_number
+from rapidlint.semantic.values import UNKNOWN, is_number
 from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.context import ParsedFile, TaskContext
     from rapidlint.semantic.symbols import Symbol
     from rapidlint.semantic.types import TaskTypes
-
-MAX_STATES = 6  # states kept apart per program point before they are joined
-MAX_EXPR_DEPTH = 60
-
-_DEFAULTS = {"num": 0.0, "dnum": 0.0, "bool": False, "string": ""}
-
-
-@dataclass(frozen=True, slots=True)
-class Fact:
-    value: Any
-    why: str  # "assigned at line 3", "its initial value (line 2)" …
-
-
-State = dict  # key → Fact; a missing key is UNKNOWN
 
 
 # --------------------------------------------------------------------------------------------------- results
@@ -130,441 +115,69 @@ class DataFlow:
     def __init__(self, types: "TaskTypes"):
         self.types = types
         self._done: dict[int, RoutineFlow] = {}
+        self._calls: dict[int, dict[int, list[ast.Call]]] = {}  # file → routine → function calls in it
+        self._shapes: dict[int, Any] = {}
+        self.summaries: dict[tuple, tuple] = {}  # (callee, argument values) → (exits, parameter keys)
+        self.static_callees: dict[int, tuple | None] = {}  # call → what dataflow_calls needs of its callee
 
     def of(self, r: ast.Routine, file: "ParsedFile") -> RoutineFlow:
         hit = self._done.get(id(r))
         if hit is None:
-            self.types.ensure(file)
-            hit = self._done[id(r)] = RoutineFlow() if r.syntax_errors else _Walker(r, file, self.types).run()
+            hit = self._done[id(r)] = RoutineFlow() if r.syntax_errors else \
+                _Walker(r, file, self.types, self.calls_of(file, r), owner=self).run()
         return hit
+
+    def calls_of(self, file: "ParsedFile", r: ast.Routine) -> list[ast.Call]:
+        """The function calls inside ``r`` (grouped once per file from the type checker's call sites)."""
+        calls = self._calls.get(id(file))
+        if calls is None:
+            self.types.ensure(file)
+            calls = self._calls[id(file)] = {}
+            for site in self.types.calls_in(file):
+                if isinstance(site.node, ast.Call) and site.routine is not None:
+                    calls.setdefault(id(site.routine), []).append(site.node)
+        return calls.get(id(r), [])
+
+    def callee_shape(self, callee: ast.Routine) -> "calls_mod.CalleeShape | None":
+        if id(callee) not in self._shapes:
+            self._shapes[id(callee)] = calls_mod.callee_shape(callee)
+        return self._shapes[id(callee)]
 
 
 def task_dataflow(tctx: "TaskContext") -> DataFlow:
     return DataFlow(tctx.analysis(task_types))
 
 
-# ---------------------------------------------------------------------------------------------------- walker
+class _Walker(Evaluator):
+    """The walk over one routine's statements; its findings go to :attr:`out`."""
 
-
-def _strip(e: ast.Node) -> ast.Node:
-    while isinstance(e, ast.Paren):
-        e = e.inner
-    return e
-
-
-def _sig(v: Any) -> Any:
-    if isinstance(v, list):
-        return tuple(_sig(x) for x in v)
-    if isinstance(v, bool):
-        return ("b", v)
-    if is_number(v):
-        return float(v)
-    return v
-
-
-def _base_ref(e: ast.Node) -> ast.NameRef | None:
-    while isinstance(e, (ast.Index, ast.Component, ast.Paren)):
-        e = e.inner if isinstance(e, ast.Paren) else e.base
-    return e if isinstance(e, ast.NameRef) else None
-
-
-class _Walker:
-    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes"):
-        self.r = r
-        self.file = file
-        self.types = types
+    def __init__(self, r: ast.Routine, file: "ParsedFile", types: "TaskTypes", calls: list | None = None, *,
+                 owner: DataFlow | None = None, ref_params: frozenset[str] = frozenset(), summary_depth: int = 0,
+                 stack: tuple = ()):
+        super().__init__(r, file, types, calls, ref_params)
         self.out = RoutineFlow()
-        self.text = types.lower_text(file)
-        self._keys: dict[int, Any] = {}
-        self._written: dict[int, frozenset] = {}
-        self._generic: State | None = None
-        self.targets = {s.label.key for body in routine_bodies(r) for s in iter_statements(body)
-                        if isinstance(s, ast.Goto)}
-        error = r.handler("ERROR")
-        self.resumes = error is not None and any(isinstance(s, ast.TryNext) for s in iter_statements(error.body))
-        # params: key → symbol; optional ones; alternatives of each optional parameter
-        self.params: dict[str, "Symbol"] = {}
-        self.optional: dict[str, "Symbol"] = {}
-        self.siblings: dict[str, list[str]] = {}
-        for k, syms in types.symbols.routine_symbols(r).items():
-            for sym in syms:
-                if sym.kind == "param" and sym.routine is r:
-                    self.params[k] = sym
-        for group in r.params:
-            names = [p.name.key for p in group.alternatives if isinstance(p, ast.Param)]
-            for p in group.alternatives:
-                if isinstance(p, ast.Param) and group.optional and p.name.key in self.params:
-                    if not p.is_switch:
-                        self.optional[p.name.key] = self.params[p.name.key]
-                    self.siblings[p.name.key] = [n for n in names if n != p.name.key]
-        self._opt_names = re.compile(r"\b(?:" + "|".join(re.escape(k) for k in self.optional) + r")\b") \
-            if self.optional else None
-        # Function calls that may write routine data, by position (found once from the task's call sites).
-        self._call_writes: list[tuple[int, int, ast.Node]] = sorted(
-            (site.node.span.start, site.node.span.end, site.node) for site in types.calls_in(file)
-            if site.routine is r and isinstance(site.node, ast.Call) and _writes(types, site.node))
-        self._call_starts = [c[0] for c in self._call_writes]
-        self.volatile: set = set()
-        for h in r.handlers:
-            if h.kind == "ERROR" and any(isinstance(s, (ast.Retry, ast.TryNext)) for s in iter_statements(h.body)):
-                self.volatile |= self.written(h.body)
+        self.owner = owner
+        self.summary_depth = summary_depth  # > 0: this walk summarises a call (its findings are dropped)
+        self.stack = stack  # the routines whose summaries led here
+        self.exits: list | None = None  # collected when summarising: (state, RETURN value or FALLS)
 
-    # -- what is tracked -------------------------------------------------------------------------------------
-
-    def key(self, ref: ast.NameRef) -> Any:
-        """The state key of a tracked name reference, or None."""
-        hit = self._keys.get(id(ref), 0)
-        if hit != 0:
-            return hit
-        sym = self.types.symbol_of(ref)
-        k = None
-        if sym is not None and sym.routine is self.r:
-            if sym.kind == "data" and sym.storage == "VAR" and isinstance(sym.node, ast.DataDecl):
-                k = id(sym)
-            elif sym.kind == "param" and sym.storage is None:
-                k = id(sym)
-            elif sym.kind == "for":
-                k = id(sym)
-        if k is not None and k in self.volatile:
-            k = None
-        self._keys[id(ref)] = k
-        return k
-
-    def written(self, stmts: list) -> frozenset:
-        """Keys that the statements may write (cached per statement list)."""
-        hit = self._written.get(id(stmts))
-        if hit is not None:
-            return hit
-        out: set = set()
-        if stmts:
-            for s in iter_statements(stmts):
-                if isinstance(s, (ast.Assignment, ast.Connect)):
-                    self._add_target(s.target, out)
-                elif isinstance(s, (ast.ProcCall, ast.LateCall)):
-                    for a in _writes(self.types, s):
-                        self._add_target(a.value, out)
-            start, end = stmts[0].span.start, stmts[-1].span.end
-            for call in self._calls_between(start, end):
-                for a in _writes(self.types, call):
-                    self._add_target(a.value, out)
-        hit = self._written[id(stmts)] = frozenset(out)
-        return hit
-
-    def _add_target(self, e: ast.Node, out: set) -> None:
-        ref = _base_ref(e)
-        if ref is not None:
-            k = self.key(ref)
-            if k is not None:
-                out.add(k)
-            sym = self.types.symbol_of(ref)
-            if sym is not None and sym.kind == "param" and sym.key in self.optional:
-                out.add(("p", sym.key))  # assigning an optional parameter: its presence is no longer known
-
-    def _calls_between(self, start: int, end: int) -> list[ast.Node]:
-        i = bisect.bisect_left(self._call_starts, start)
-        out = []
-        while i < len(self._call_writes) and self._call_writes[i][0] < end:
-            out.append(self._call_writes[i][2])
-            i += 1
-        return out
-
-    # -- states ------------------------------------------------------------------------------------------------
-
-    def entry(self) -> State:
-        st: State = {}
-        for group in self.r.params:
-            for p in group.alternatives:
-                if isinstance(p, ast.Param) and p.mode is None and p.name.key in self.params:
-                    k = id(self.params[p.name.key])
-                    if k not in self.volatile:
-                        st[k] = Fact(Token(("param", p.name.text)), "the value passed by value on the call")
-        for sym_list in self.types.symbols.routine_symbols(self.r).values():
-            for sym in sym_list:
-                d = sym.node
-                if sym.kind != "data" or not isinstance(d, ast.DataDecl) or d.storage != "VAR" or id(sym) in \
-                        self.volatile:
-                    continue
-                line = self.line(d)
-                if d.init is not None:
-                    v = self.types.value_in(d.init, self.file, self.r)
-                    if v is not UNKNOWN:
-                        st[id(sym)] = Fact(v, f"its initial value (line {line})")
-                elif not d.dims and d.type.key in _DEFAULTS:
-                    v = _DEFAULTS[d.type.key]
-                    st[id(sym)] = Fact(v, f"the default of a VAR declared without a value (line {line})")
-        return st
-
-    def generic(self) -> State:
-        """What holds anywhere in the routine: the entry values of data written nowhere; no presence known."""
-        if self._generic is None:
-            everything: set = set()
-            for body in routine_bodies(self.r):
-                everything |= self.written(body)
-            self._generic = {k: f for k, f in self.entry().items() if k not in everything}
-        return dict(self._generic)
-
-    def line(self, node: ast.Node) -> int:
-        return self.file.location(node.span).line
-
-    @staticmethod
-    def merge(flow: list[State]) -> list[State]:
-        if len(flow) <= 1:
-            return flow
-        seen: dict[tuple, int] = {}
-        out: list[State] = []
-        for st in flow:
-            sig = tuple(sorted(((repr(k), _sig(f.value)) for k, f in st.items()), key=lambda x: x[0]))
-            i = seen.get(sig)
-            if i is None:
-                seen[sig] = len(out)
-                out.append(st)
-            else:
-                prev = out[i]
-                if any(prev[k].why != st[k].why for k in st):
-                    out[i] = {k: f if f.why == st[k].why else Fact(f.value, "so on every path that reaches it")
-                              for k, f in prev.items()}
-        if len(out) <= MAX_STATES:
-            return out
-        first, rest = out[0], out[1:]
-        joined: State = {}
-        for k, f in first.items():
-            v, why = f.value, f.why
-            for st in rest:
-                g = st.get(k)
-                if g is None:
-                    v = UNKNOWN
-                    break
-                v = av.join(v, g.value)
-                if g.why != why:
-                    why = "so on every path that reaches it"
-                if v is UNKNOWN:
-                    break
-            if v is not UNKNOWN:
-                joined[k] = Fact(v, why)
-        return [joined]
-
-    # -- expressions ------------------------------------------------------------------------------------------
-
-    def ev(self, e: ast.Node, st: State, depth: int = 0) -> Any:  # noqa: C901 - one case per node class
-        if depth > MAX_EXPR_DEPTH:
+    def user_call(self, e: ast.Call, st: State) -> Any:
+        if self.owner is None:
             return UNKNOWN
-        t = type(e)
-        if t is ast.NumLit:
-            return float(e.value)
-        if t is ast.BoolLit:
-            return bool(e.value)
-        if t is ast.StrLit:
-            return e.value
-        if t is ast.NameRef:
-            k = self.key(e)
-            if k is not None:
-                f = st.get(k)
-                return f.value if f is not None else UNKNOWN
-            sym = self.types.symbol_of(e)
-            if sym is not None and sym.storage == "CONST" and sym.kind in ("data", "builtin-data"):
-                return self.types.symbol_value(sym)
-            return UNKNOWN
-        if t is ast.Paren:
-            return self.ev(e.inner, st, depth + 1)
-        if t is ast.Unary:
-            return av.unary(e.op.upper(), self.ev(e.operand, st, depth + 1))
-        if t is ast.Binary:
-            return av.binary(e.op, self.ev(e.left, st, depth + 1), self.ev(e.right, st, depth + 1))
-        if t is ast.Call:
-            return self.call_value(e, st)
-        if t is ast.Index:
-            base = self.ev(e.base, st, depth + 1)
-            if not isinstance(base, list):
-                return UNKNOWN
-            idx = [self.ev(i, st, depth + 1) for i in e.indices]
-            if any(not av.known(i) for i in idx):
-                return UNKNOWN
-            return _index(base, idx)
-        if t is ast.Component:
-            base = self.ev(e.base, st, depth + 1)
-            if not isinstance(base, list):
-                return UNKNOWN
-            return self.types._component_value(e, base)
-        if t is ast.Aggregate:
-            items = [self.ev(i, st, depth + 1) for i in e.items]
-            return items if items and all(av.known(i) for i in items) else UNKNOWN
-        return UNKNOWN
-
-    def call_value(self, e: ast.Call, st: State) -> Any:
-        key = e.name.key
-        if key == "present" and len(e.args) == 1:
-            p = self.present_param(e)
-            if p is not None:
-                f = st.get(("p", p))
-                return f.value if f is not None else Token(("present", self.params[p].name))
-        if key == "dim" and len(e.args) == 2 and e.args[0].value is not None and e.args[1].value is not None:
-            shape = self.types.of(e.args[0].value).shape
-            k = self.ev(e.args[1].value, st)
-            if is_number(k) and k == int(k) and 1 <= k <= len(shape) and shape[int(k) - 1] is not None:
-                return float(shape[int(k) - 1])
-        return UNKNOWN
-
-    def present_param(self, e: ast.Call) -> str | None:
-        v = e.args[0].value
-        if isinstance(v, ast.NameRef) and v.name.key in self.params and \
-                self.types.symbol_of(v) is self.params[v.name.key] and self.params[v.name.key].optional:
-            return v.name.key
-        return None
-
-    # -- refinement ------------------------------------------------------------------------------------------
-
-    def split(self, cond: ast.Node, flow: list[State]) -> tuple[list[State], list[State]]:
-        yes, no = [], []
-        for st in flow:
-            yes += self.refine(cond, True, st, 0)
-            no += self.refine(cond, False, st, 0)
-        return self.merge(yes), self.merge(no)
-
-    def refine(self, e: ast.Node, t: bool, st: State, depth: int) -> list[State]:  # noqa: C901
-        v = self.ev(e, st)
-        if isinstance(v, bool):
-            return [st] if v is t else []
-        if depth > MAX_EXPR_DEPTH:
-            return [st]
-        e = _strip(e)
-        why = f"the condition at line {self.line(e)} {'holds' if t else 'fails'} on this path"
-        if isinstance(e, ast.Unary) and e.op.upper() == "NOT":
-            return self.refine(e.operand, not t, st, depth + 1)
-        if isinstance(e, ast.Binary):
-            op = e.op.upper()
-            if op in ("AND", "OR"):
-                both = (op == "AND") == t  # both sides have the value t
-                if both:
-                    return [s2 for s1 in self.refine(e.left, t, st, depth + 1)
-                            for s2 in self.refine(e.right, t, s1, depth + 1)]
-                return self.refine(e.left, t, st, depth + 1) + [
-                    s2 for s1 in self.refine(e.left, not t, st, depth + 1)
-                    for s2 in self.refine(e.right, t, s1, depth + 1)]
-            if op in ("=", "<>", "<", "<=", ">", ">="):
-                return [self.narrow(e, op, t, st, why)]
-        if isinstance(v, Token):
-            return [self.substitute(st, v, t, why)]
-        if isinstance(e, ast.NameRef):
-            k = self.key(e)
-            if k is not None:
-                out = dict(st)
-                out[k] = Fact(t, why)
-                return [out]
-        return [st]
-
-    def substitute(self, st: State, tok: Token, value: Any, why: str) -> State:
-        out = {k: (Fact(value, why) if f.value == tok else f) for k, f in st.items()}
-        if tok.key[0] == "present" and isinstance(value, bool):
-            line = why.split("line ", 1)[-1].split(" ", 1)[0]  # the line of the test, from refine's sentence
-            self.set_presence(out, tok.key[1].lower(), value,
-                              f"Present({tok.key[1]}) is {'TRUE' if value else 'FALSE'} on this path (line {line})")
-        return out
-
-    def set_presence(self, st: State, p: str, present: bool, why: str) -> None:
-        st[("p", p)] = Fact(present, why)
-        if present:
-            for other in self.siblings.get(p, ()):
-                st[("p", other)] = Fact(False, f"its alternative `{self.params[p].name}` is present: {why}")
-
-    def narrow(self, e: ast.Binary, op: str, t: bool, st: State, why: str) -> State:
-        if not t:
-            op = {"=": "<>", "<>": "=", "<": ">=", "<=": ">", ">": "<=", ">=": "<"}[op]
-        for side, other, flipped in ((e.left, e.right, False), (e.right, e.left, True)):
-            side = _strip(side)
-            if not isinstance(side, ast.NameRef):
-                continue
-            k = self.key(side)
-            if k is None:
-                continue
-            c = self.ev(other, st)
-            if not av.known(c):
-                continue
-            if flipped:
-                op = {"<": ">", "<=": ">=", ">": "<", ">=": "<="}.get(op, op)
-            cur = st.get(k)
-            cur_v = cur.value if cur is not None else UNKNOWN
-            new: Any = UNKNOWN
-            if op == "=":
-                new = c
-            elif op == "<>" and isinstance(c, bool):
-                new = not c
-            elif op in ("<", "<=", ">", ">=") and is_number(c):
-                lo, hi = av.bounds(cur_v) or (float("-inf"), float("inf"))
-                if op in ("<", "<="):
-                    hi = min(hi, float(c))
-                else:
-                    lo = max(lo, float(c))
-                new = Range(lo, hi) if lo < hi else float(lo) if lo == hi else UNKNOWN
-            if new is UNKNOWN:
-                return st
-            if isinstance(cur_v, Token):
-                return self.substitute(st, cur_v, new, why)
-            out = dict(st)
-            out[k] = Fact(new, why)
-            return out
-        return st
-
-    # -- reasons -----------------------------------------------------------------------------------------------
-
-    def reasons(self, e: ast.Node, flow: list[State]) -> tuple[list[str], bool]:
-        """One sentence per datum the expression reads whose value is known; and whether it reads no routine
-        data at all (only literals, CONST data and Present)."""
-        out: list[str] = []
-        only_constants = True
-        seen: set = set()
-        for n in iter_nodes(e):
-            if isinstance(n, ast.Call) and n.name.key == "present" and len(n.args) == 1:
-                p = self.present_param(n)
-                if p is not None and p not in seen:
-                    seen.add(p)
-                    facts = [st.get(("p", p)) for st in flow]
-                    if facts and all(f is not None for f in facts):
-                        word = "present" if facts[0].value else "absent"
-                        out.append(f"`{self.params[p].name}` is {word} here: {_why(facts)}")
-            if not isinstance(n, ast.NameRef) or n.name.key in seen:
-                continue
-            k = self.key(n)
-            if k is not None:
-                only_constants = False
-                seen.add(n.name.key)
-                facts = [st.get(k) for st in flow]
-                if facts and all(f is not None and isinstance(f.value, Token) and
-                                     f.value.key == ("param", self.params.get(n.name.key, n).name) for f in facts):
-                    continue  # a parameter still holding what was passed: nothing to explain
-                if facts and all(f is not None for f in facts) and all(
-                        av.same(f.value, facts[0].value) for f in facts):
-                    why = _why(facts)
-                    if why.startswith(("assigned at", "its initial value", "the default of")):
-                        why += ", not changed since"
-                    out.append(f"`{n.name.text}` is {_describe(facts[0].value)} here: {why}")
-                continue
-            sym = self.types.symbol_of(n)
-            if sym is not None and sym.storage == "CONST" and sym.kind in ("data", "builtin-data"):
-                seen.add(n.name.key)
-                v = self.types.symbol_value(sym)
-                if v is not UNKNOWN:
-                    where = f" (line {self.line_of(sym)})" if sym.span is not None and sym.file is self.file else ""
-                    out.append(f"`{n.name.text}` is the constant {av.describe(v)}{where}")
-            elif sym is not None and sym.kind not in ("builtin-routine", "routine"):
-                only_constants = False
-        return out, only_constants
-
-    def line_of(self, sym: "Symbol") -> int:
-        return self.file.location(sym.span).line
-
-    # -- uses inside expressions: indexes and optional parameters ------------------------------------------------
+        return calls_mod.function_value(self, e, st)
 
     def inspect(self, e: ast.Node | None, flow: list[State], *, target: bool = False) -> None:
         if e is None or not flow:
             return
         start, end = e.span.start, e.span.end
+        flow = self.invalidate_calls(e, flow)  # a call inside may write what a later index reads
         has_index = self.text.find("{", start, end) >= 0
         has_optional = self._opt_names is not None and self._opt_names.search(self.text, start, end) is not None
         if not (has_index or has_optional):
             return
         skip: set[int] = set()
         if target:
-            ref = _base_ref(e)
+            ref = base_ref(e)
             if ref is not None:
                 skip.add(id(ref))
         for n in iter_nodes(e):
@@ -596,7 +209,7 @@ class _Walker:
                 self.out.present.add(id(ref))
             return
         always = len(absent) == len(facts)
-        self.out.absent.append(AbsentUse(ref, sym, always, [absent[0].why]))
+        self.out.absent.append(AbsentUse(ref, sym, always, [self.render(absent[0].why)]))
 
     def check_index(self, n: ast.Index, flow: list[State]) -> None:
         shape = self.types.of(n.base).shape
@@ -616,30 +229,18 @@ class _Walker:
             if not bad:
                 continue
             certain = len(bad) == len(values) and all(is_number(v) for v in bad)
-            reasons, _ = self.reasons(idx, flow) if not isinstance(_strip(idx), ast.NumLit) else ([], True)
-            base = _base_ref(n.base)
+            reasons, _ = self.reasons(idx, flow) if not isinstance(strip_parens(idx), ast.NumLit) else ([], True)
+            base = base_ref(n.base)
             name = base.name.text if base is not None else "the array"
             self.out.indexes.append(IndexProblem(idx, name, dim + 1, size, bad[0], certain, reasons))
-
-    def invalidate_calls(self, e: ast.Node | None, flow: list[State]) -> list[State]:
-        """Forget data that function calls inside ``e`` may write through their arguments."""
-        if e is None or not flow or not self._call_writes:
-            return flow
-        keys: set = set()
-        for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call):
-                self._add_target(a.value, keys)
-        return self.forget(flow, keys) if keys else flow
-
-    def forget(self, flow: list[State], keys) -> list[State]:
-        if not keys:
-            return flow
-        return self.merge([{k: f for k, f in st.items() if k not in keys} for st in flow])
 
     # -- statements ------------------------------------------------------------------------------------------
 
     def run(self) -> RoutineFlow:
-        self.seq(self.r.body, [self.entry()], 0)
+        end = self.seq(self.r.body, [self.entry()], 0)
+        if self.exits is not None:
+            self.exits.extend((st, calls_mod.FALLS) for st in end)
+            return self.out
         for h in self.r.handlers:
             self.seq(h.body, [self.generic()], 0)
         return self.out
@@ -678,9 +279,10 @@ class _Walker:
                 self.inspect(s.target, flow)
             self.inspect_args(s, flow)
             keys: set = set()
-            for a in _writes(self.types, s):
+            for a in call_writes(self.types, s, self._writes_cache):
                 self._add_target(a.value, keys)
-            flow = self.forget(flow, keys)
+            flow = self.call_effect(s, flow, keys) if t is ast.ProcCall and keys and self.owner else \
+                self.forget(flow, keys)
             for a in s.args:
                 flow = self.invalidate_calls(a.value, flow)
             if t is ast.ProcCall:
@@ -692,18 +294,18 @@ class _Walker:
         if t is ast.If:
             return self.if_stmt(s, flow, depth)
         if t is ast.CompactIf:
-            self.condition(s.condition, s, flow)
             self.inspect(s.condition, flow)
             yes, no = self.split(s.condition, flow)
+            self.condition(s.condition, s, flow, yes, no)
             yes, no = self.invalidate_calls(s.condition, yes), self.invalidate_calls(s.condition, no)
             reason = self.branch_dead(s.condition, yes, flow)
             return self.merge(self.seq([s.statement], yes, depth + 1, reason) + no)
         if t is ast.While:
             head = self.forget(flow, self.written(s.body) | self._expr_writes(s.condition))
-            if not is_true_literal(s.condition):
-                self.condition(s.condition, s, head)
             self.inspect(s.condition, head)
             yes, no = self.split(s.condition, head)
+            if not is_true_literal(s.condition):
+                self.condition(s.condition, s, head, yes, no)
             self.seq(s.body, yes, depth + 1, self.branch_dead(s.condition, yes, head))
             return self.invalidate_calls(s.condition, no)
         if t is ast.For:
@@ -712,6 +314,8 @@ class _Walker:
             return self.test_stmt(s, flow, depth)
         if t in (ast.Return, ast.Raise):
             self.inspect(s.value, flow)
+            if t is ast.Return and self.exits is not None:
+                self.exits.extend((st, self.ev(s.value, st) if s.value is not None else None) for st in flow)
             if t is ast.Raise and self.resumes and flow:
                 return [self.generic()]
             return []
@@ -723,18 +327,25 @@ class _Walker:
             return self.forget(flow, keys)
         return flow
 
-    def _expr_writes(self, e: ast.Node) -> set:
-        keys: set = set()
-        for call in self._calls_between(e.span.start, e.span.end):
-            for a in _writes(self.types, call):
-                self._add_target(a.value, keys)
-        return keys
+    def call_effect(self, s: ast.ProcCall, flow: list[State], keys: set) -> list[State]:
+        """The states after a call of a user PROC that writes routine data: what its summary says the data holds,
+        unknown where there is no summary."""
+        out = []
+        why = At(f"set by {s.name.text} at line {{line}}", s)
+        for st in flow:
+            effect = calls_mod.procedure_effect(self, s, st)
+            new = {k: f for k, f in st.items() if k not in keys}
+            for k, v in (effect or {}).items():
+                if v is not UNKNOWN:
+                    new[k] = Fact(v, why)
+            out.append(new)
+        return self.merge(out)
 
     def assignment(self, s: ast.Assignment, flow: list[State]) -> list[State]:
         self.inspect(s.value, flow)
         self.inspect(s.target, flow, target=True)
         flow = self.invalidate_calls(s.value, flow)
-        ref = _base_ref(s.target)
+        ref = base_ref(s.target)
         if ref is None or not flow:
             return flow
         sym = self.types.symbol_of(ref)
@@ -743,7 +354,7 @@ class _Walker:
         k = self.key(ref)
         if k is None:
             return flow
-        why = f"assigned at line {self.line(s)}"
+        why = At("assigned at line {line}", s)
         out = []
         for st in flow:
             new = dict(st)
@@ -758,49 +369,14 @@ class _Walker:
             out.append(new)
         return self.merge(out)
 
-    def element_update(self, target: ast.Node, st: State, value: Any) -> Any:
-        """The whole value of ``a{i}.c := value``'s variable after the write, when every step is known."""
-        path = []
-        e = target
-        while isinstance(e, (ast.Index, ast.Component)):
-            path.append(e)
-            e = e.base
-        whole = self.ev(e, st)
-        if not isinstance(whole, list) or value is UNKNOWN:
-            return UNKNOWN
-        root = _deep_copy(whole)
-        cur: Any = root
-        steps: list[int] = []
-        for node in reversed(path):
-            if isinstance(node, ast.Index):
-                for i in node.indices:
-                    iv = self.ev(i, st)
-                    if not is_number(iv) or iv != int(iv):
-                        return UNKNOWN
-                    steps.append(int(iv) - 1)
-            else:
-                comps = self.types.env.components(self.types.of(node.base))
-                names = [c[0].lower() for c in comps] if comps else []
-                if node.name.key not in names:
-                    return UNKNOWN
-                steps.append(names.index(node.name.key))
-        for j, i in enumerate(steps):
-            if not isinstance(cur, list) or not 0 <= i < len(cur):
-                return UNKNOWN
-            if j == len(steps) - 1:
-                cur[i] = value
-            else:
-                cur = cur[i]
-        return root
-
-    def condition(self, cond: ast.Node, stmt: ast.Node, flow: list[State]) -> None:
-        if not flow:
+    def condition(self, cond: ast.Node, stmt: ast.Node, flow: list[State], yes: list[State],
+                  no: list[State]) -> None:
+        """Record a condition that holds on no path (``yes`` empty) or on every path (``no`` empty): either its
+        value is known in every state, or refining on it contradicts what the states know."""
+        if not flow or (yes and no) or not (yes or no):
             return
-        vals = [self.ev(cond, st) for st in flow]
-        first = vals[0]
-        if not isinstance(first, bool) or any(v is not first for v in vals):
-            return
-        if isinstance(_strip(cond), ast.BoolLit):
+        first = bool(yes)
+        if isinstance(strip_parens(cond), ast.BoolLit):
             return  # IF FALSE / IF TRUE is written on purpose; RL285 reports the dead code it makes
         reasons, only_constants = self.reasons(cond, flow)
         self.out.conditions.append(ConstantCondition(cond, stmt, first, reasons, only_constants))
@@ -820,9 +396,9 @@ class _Walker:
         rest = flow
         last = None
         for b in s.branches:
-            self.condition(b.condition, s, rest)
             self.inspect(b.condition, rest)
             yes, no = self.split(b.condition, rest)
+            self.condition(b.condition, s, rest, yes, no)
             yes, no = self.invalidate_calls(b.condition, yes), self.invalidate_calls(b.condition, no)
             dead = self.branch_dead(b.condition, yes, rest)
             if last is not None and flow:  # an earlier condition always holds: this ELSEIF is never tested
@@ -847,9 +423,9 @@ class _Walker:
         head = self.forget(flow, self.written(s.body))
         if sym is not None and head:
             counter = self.progression(s, head)
-            why = f"the FOR loop at line {self.line(s)} counts " + (
+            why = At("the FOR loop at line {line} counts " + (
                 f"from {counter.lo:g} to {counter.hi:g}" if isinstance(counter, Range) else
-                f"only {av.describe(counter)}")
+                f"only {av.describe(counter)}"), s)
             head = [({**st, id(sym): Fact(counter, why)} if counter is not UNKNOWN else st) for st in head]
         self.seq(s.body, head, depth + 1)
         if sym is not None:
@@ -879,9 +455,17 @@ class _Walker:
 
     def test_stmt(self, s: ast.Test, flow: list[State], depth: int) -> list[State]:
         self.inspect(s.subject, flow)
+        flow = self.invalidate_calls(s.subject, flow)
         out: list[State] = []
         rest = flow
-        subject = _strip(s.subject)
+        subject = strip_parens(s.subject)
+        if not (isinstance(subject, ast.NameRef) and self.key(subject) is not None) and \
+                all(self.ev(s.subject, st) is UNKNOWN for st in flow):
+            # nothing to decide or refine: every CASE and the DEFAULT start from the flow as it is
+            for case in s.cases:
+                out += self.seq(case.body, flow, depth + 1)
+            out += self.seq(s.default, flow, depth + 1) if s.default is not None else flow
+            return self.merge(out)
         for case in s.cases:
             taken: list[State] = []
             left: list[State] = []
@@ -919,7 +503,7 @@ class _Walker:
             c = self.ev(case.values[0], st)
             if av.known(c):
                 return self.narrow(ast.Binary("=", subject, case.values[0], subject.span), "=", True, st,
-                                   f"CASE at line {self.line(case)} is taken on this path")
+                                   At("the CASE at line {line} is taken on this path", case))
         return st
 
     def refine_not_case(self, subject: ast.Node, case: ast.Case, st: State) -> State:
@@ -928,31 +512,5 @@ class _Walker:
                 c = self.ev(v, st)
                 if isinstance(c, bool):
                     st = self.narrow(ast.Binary("=", subject, v, subject.span), "=", False, st,
-                                     f"CASE at line {self.line(case)} is not taken on this path")
+                                     At("the CASE at line {line} is not taken on this path", case))
         return st
-
-
-def _writes(types: "TaskTypes", call: ast.Node) -> list[ast.Argument]:
-    """The arguments a call may write. A built-in whose catalog entry is not fully verified (confidence below
-    ``high``) may write any of them: such entries have been seen to list an output parameter as IN
-    (GetTaskName's ``\\TaskNo``), and a value wrongly kept would make a condition look constant."""
-    site = types.call(call) if not isinstance(call, ast.LateCall) else None
-    if site is not None and site.signature is not None and site.signature.builtin and \
-            site.signature.confidence != "high":
-        return [a for a in call.args if a.value is not None and a.kind != "conditional"]
-    return written_arguments(types, call, ref=False)
-
-
-def _deep_copy(v: Any) -> Any:
-    return [_deep_copy(x) for x in v] if isinstance(v, list) else v
-
-
-def _describe(v: Any) -> str:
-    if isinstance(v, Token):
-        return f"the value passed for `{v.key[1]}`" if v.key[0] == "param" else f"the answer of Present({v.key[1]})"
-    return av.describe(v)
-
-
-def _why(facts: list[Fact]) -> str:
-    whys = {f.why for f in facts}
-    return facts[0].why if len(whys) == 1 else "so on every path that reaches it"
