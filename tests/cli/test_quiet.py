@@ -169,3 +169,20 @@ def test_withheld_fix_says_why_and_where(tmp_path):
                 "end of the statement); fixes are applied only to files that parse") in err
     assert "No fixes available (1 withheld, see above)." in run("m.mod", "--diff", cwd=tmp_path)[2]
     assert (tmp_path / "m.mod").read_text() == BROKEN
+
+
+def test_init_writes_a_commented_starter_section_once(tmp_path):
+    (tmp_path / "pyproject.toml").write_text('[project]\nname = "cell"\n')
+    code, out, err = run("init", cwd=tmp_path)
+    text = (tmp_path / "pyproject.toml").read_text()
+    assert code == 0 and text.startswith('[project]\nname = "cell"\n\n[tool.rapidlint]\n# ')
+    assert '# min-severity = "warning"' in text and "\nmin-severity" not in text  # commented out: no change
+    (tmp_path / "m.mod").write_text(CLEAN)
+    assert run("m.mod", cwd=tmp_path)[:2] == (0, "All checks passed!\n")  # the section is valid
+    code, out, err = run("init", cwd=tmp_path)
+    assert code == 2 and "has a [tool.rapidlint] section already; nothing was changed" in err
+    assert (tmp_path / "pyproject.toml").read_text() == text
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    assert run("init", cwd=bare)[0] == 0 and (bare / "rapidlint.toml").read_text().startswith("# rapidlint")
+    assert run("init", cwd=bare)[0] == 2
