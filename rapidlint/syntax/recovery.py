@@ -894,16 +894,30 @@ class _Recovery:
             self.braces.append(closer)
             self.sync_here = True
             return b + 1, probe
-        if not self.braces:
-            return None
         nxt = tokens[i + 1] if i + 1 < len(tokens) else None
         same_line = nxt is not None and self.line(nxt.start_pos) == self.line(tok.start_pos)
+        if tok.type == "LBRACE" and i and tokens[i - 1].type in ("THEN", "DO", "ELSE") and not same_line \
+                and not (tokens[i - 1].type == "ELSE" and self.braces):
+            # `IF c THEN {` … `}` … ENDIF: the block is already delimited; both braces are one defect
+            note(P.UNEXPECTED_TOKEN, f"RAPID blocks are not written with braces: the block after "
+                 f"{tokens[i - 1].type} ends with its END keyword, so `{{` and its `}}` go",
+                 tok.start_pos, tok.end_pos, "delete the `{` and the matching `}`",
+                 (tokens[i - 1].end_pos, tok.end_pos, ""), "Delete `{`")
+            self.braces.append("")
+            self.sync_here = True
+            return i + 1, driver
+        if not self.braces:
+            return None
         if tok.type == "LBRACE" and i and tokens[i - 1].type == "ELSE" and not same_line:
             self.sync_here = True
             return i + 1, driver  # `ELSE {`: the brace belongs to the block already reported
         if tok.type == "RBRACE" and self.starts_line(tokens, i):
             if same_line and nxt.type in ("ELSE", "ELSEIF"):
                 return i + 1, driver  # `} ELSE {`: the block goes on
+            if not self.braces[-1]:  # the `}` of `THEN {`, reported with it
+                self.braces.pop()
+                self.sync_here = True
+                return i + 1, driver
             probe = driver.copy()
             try:
                 probe.feed(Tok(self.braces[-1], "", tok.start_pos, tok.end_pos))

@@ -106,3 +106,13 @@ def test_try_is_a_call_unless_it_stands_alone() -> None:
     assert calls.problems == []
     foreign = parse_text("MODULE m\n  PROC main()\n    TRY\n      Stop;\n    CATCH\n    ENDTRY\n  ENDPROC\nENDMODULE\n")
     assert [p.kind for p in foreign.problems] == ["foreign-error-handling"]
+
+
+def test_braces_inside_a_delimited_block_are_one_finding() -> None:
+    # `IF c THEN {` … `}` … ENDIF: the block already has its keywords; the brace pair is one defect.
+    text = ("MODULE m\n  PROC main()\n    WHILE TRUE DO {\n      IF a > 1 THEN {\n        Stop;\n      } ELSE {\n"
+            "        Stop;\n      }\n      ENDIF\n    }\n    ENDWHILE\n  ENDPROC\nENDMODULE\n")
+    result = parse_text(text)
+    assert [p.span.line for p in result.problems] == [3, 4]
+    loop = result.program.modules[0].routines[0].body[0]
+    assert loop.body[0].else_body and result.problems[1].fix == (text.index("THEN {") + 4, text.index("THEN {") + 6, "")
