@@ -33,15 +33,23 @@ import os
 import re
 import sys
 import threading
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any, Literal, Sequence
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from rapidlint import safe_read
 from rapidlint.diagnostics import Diagnostic, Tier
 
 SERVER_NAME = "rapidlint"
 MAX_SOURCE_CHARS = 5_000_000
+#: Wall-clock budget of one lint/simulate call; past it the call stops (at its next check) with a tool error.
+CALL_BUDGET_S = 120.0
+#: Lint calls running at once (each in its own worker thread); explain_rule / list_rules never wait for them.
+MAX_RUNNING = 2
+#: Lint calls waiting for a worker; one more is refused with "busy" rather than queued without bound.
+MAX_WAITING = 8
 CONFIG_NAMES = ("rapidlint.toml", "pyproject.toml")
 _RAPIDLINT_TABLE = re.compile(r"^\s*\[\s*tool\s*\.\s*rapidlint\s*[\].]", re.MULTILINE)
 
@@ -79,10 +87,12 @@ class ValidationResult(_Out):
 
 
 class PlacedPart(_Out):
-    id: int
+    """One part of the cell after the run."""
+
+    id: int = Field(description="Number of the part, in the order the sources made them.")
     source: str = Field(description="The cell's part source that made it.")
     state: str = Field(description="at_source, held or released.")
-    size_mm: list[float]
+    size_mm: list[float] = Field(description="Size (x, y, z) in millimetres.")
     position_mm: list[float] = Field(description="Centre of the part in world (x, y, z) at the end of the run.")
     orientation: list[float] = Field(description="Quaternion [w, x, y, z] in world.")
 
@@ -94,11 +104,11 @@ class SimulationResult(_Out):
     other_findings: dict[str, int] = Field(
         description="Counts per severity of structural and semantic findings (validate_rapid lists them).")
     termination: str = Field(description="completed, exit, step-budget, time-budget, runtime-error or no-entry.")
-    termination_message: str
+    termination_message: str = Field(description="Why the run ended that way (empty when it completed).")
     final_joints_deg: list[float] = Field(description="Axis values a1..a6 at the end of the run, in degrees.")
     cycle_time_s: float = Field(description="Simulated controller time of the run, in seconds.")
-    motion_segments: int
-    failed_segments: int
+    motion_segments: int = Field(description="Number of motion segments simulated.")
+    failed_segments: int = Field(description="Segments the robot could not follow (out of reach, limits …).")
     parts: list[PlacedPart] = Field(description="Every part the cell's part sources made, where it ended up.")
     notes: list[str] = Field(description="What the simulation could not do exactly or had to assume.")
 
@@ -106,34 +116,36 @@ class SimulationResult(_Out):
 class RuleDoc(_Out):
     """What ``explain_rule`` returns."""
 
-    code: str
-    name: str
-    tier: str
-    severity: str
-    summary: str
-    plugin: str
-    default_enabled: bool
-    fixable: bool
+    code: str = Field(description="The rule's code, e.g. RL204.")
+    name: str = Field(description="The rule's name, e.g. assumed-external-name.")
+    tier: str = Field(description="meta, structural, semantic or execution.")
+    severity: str = Field(description="The severity of its findings unless a finding says otherwise.")
+    summary: str = Field(description="One line: what the rule finds.")
+    plugin: str = Field(description="The plugin that registers it.")
+    default_enabled: bool = Field(description="Whether it runs without being selected.")
+    fixable: bool = Field(description="Whether its findings can carry a fix.")
     requires: list[str] = Field(description="Inputs the rule needs (cell, io, spec).")
     documentation: str = Field(description="Markdown: What, Why, Example, Fix.")
-    examples_pass: list[str]
-    examples_fail: list[str]
+    examples_pass: list[str] = Field(description="Programs the rule accepts.")
+    examples_fail: list[str] = Field(description="Programs the rule reports.")
 
 
 class RuleSummary(_Out):
-    code: str
-    name: str
-    tier: str
-    severity: str
-    summary: str
-    plugin: str
-    default_enabled: bool
+    """One installed rule."""
+
+    code: str = Field(description="The rule's code, e.g. RL204.")
+    name: str = Field(description="The rule's name.")
+    tier: str = Field(description="meta, structural, semantic or execution.")
+    severity: str = Field(description="The severity of its findings.")
+    summary: str = Field(description="One line: what the rule finds.")
+    plugin: str = Field(description="The plugin that registers it.")
+    default_enabled: bool = Field(description="Whether it runs without being selected.")
 
 
 class RuleList(_Out):
     """What ``list_rules`` returns."""
 
-    rules: list[RuleSummary]
+    rules: list[RuleSummary] = Field(description="The rules, by code.")
 
 
 class CorrectionPrompt(_Out):
@@ -188,6 +200,7 @@ class RapidlintTools:
         # Build the shared tables once, before tool calls run in worker threads.
         self.host.registry  # noqa: B018
         self.host.config_models  # noqa: B018
+        _SESSIONS.install(self.host)
 
     # ------------------------------------------------------------------------------------------ the tools
 
@@ -320,6 +333,13 @@ class RapidlintTools:
         if (source is None) == (path is None):
             raise ToolInputError("give exactly one of 'source' (the program text) and 'path' (a file or directory "
                                  "inside the server root)")
+        with safe_read.confined(self.root):
+            return self._lint_confined(source, path, cell, spec, config, file_name, capture)
+
+    def _lint_confined(self, source: str | None, path: str | None, cell: str | None, spec: str | None,
+                       config: str | None, file_name: str | None, capture: dict[str, Any] | None) -> Any:
+        from rapidlint.engine import Linter
+
         target = self._inside(path, "path") if path is not None else None
         if target is not None:
             if not target.exists():
@@ -348,8 +368,9 @@ class RapidlintTools:
                 raise ToolInputError(f"file_name {file_name!r} must be a plain file name like main.mod")
         box: dict[str, Any] = {}
         try:
-            # One run at a time, with the working directory at the root: reported paths are relative to it.
-            with _RUN_LOCK, _SessionProbe(self.host, box), _cwd(self.root):
+            # Runs may overlap (each tool call has its worker thread); all of them run with the working directory
+            # at the root, so that reported paths are relative to it.
+            with _SESSIONS.collect(box), _CWD.at(self.root):
                 if target is not None:
                     report = linter.lint_paths([target.relative_to(self.root).as_posix() or "."])
                 else:
@@ -360,7 +381,7 @@ class RapidlintTools:
             raise _tool_error(exc) from None
         if capture is not None:
             capture["session"] = box.get("session")
-            with _cwd(self.root):
+            with _CWD.at(self.root):
                 first = target.relative_to(self.root).as_posix() or "." if target is not None else None
                 capture["fail_on"] = linter.resolver.for_path(first).fail_on
         return report
@@ -368,18 +389,14 @@ class RapidlintTools:
     # ---------------------------------------------------------------------------------------------- inputs
 
     def _inside(self, value: str, what: str) -> Path:
+        """``value`` resolved under the root; the error never says whether an outside path exists."""
         if not value or not str(value).strip():
             raise ToolInputError(f"{what}: empty path")
-        raw = Path(str(value).strip()).expanduser()
-        candidate = raw if raw.is_absolute() else self.root / raw
+        shown = str(value).strip()
         try:
-            resolved = candidate.resolve()
-        except (OSError, RuntimeError) as exc:
-            raise ToolInputError(f"{what} {value!r}: cannot be resolved ({exc})") from None
-        if resolved != self.root and self.root not in resolved.parents:
-            raise ToolInputError(f"{what} {value!r} is outside the server root; only files under the root "
-                                 "directory can be read")
-        return resolved
+            return safe_read.check(shown, what, base=self.root, extra=((self.root, "the server root"),))
+        except safe_read.UnsafePath as exc:
+            raise ToolInputError(_short(exc.message)) from None
 
     def _check_tree(self, target: Path, shown: str) -> None:
         """A directory must not reach outside the root through symbolic links."""
@@ -396,12 +413,12 @@ class RapidlintTools:
 
         if config is not None and config.strip():
             if _looks_like_text(config) or "=" in config:
-                import tomllib
+                from rapidlint.config import parse_toml
 
                 try:
-                    data = tomllib.loads(config)
-                except tomllib.TOMLDecodeError as exc:
-                    raise ToolInputError(f"config: invalid TOML: {exc}") from None
+                    data = parse_toml(config, "<config>")
+                except Exception as exc:  # noqa: BLE001
+                    raise _tool_error(exc) from None
                 if "tool" in data and isinstance(data["tool"], dict) and "rapidlint" in data["tool"]:
                     data = data["tool"]["rapidlint"]
                 try:
@@ -437,7 +454,7 @@ class RapidlintTools:
         if not path.is_file():
             raise ToolInputError(f"{what} {value!r}: no such file under the server root")
         try:
-            text = path.read_text(encoding="utf-8")
+            text = safe_read.read_text(path)
         except (OSError, UnicodeDecodeError) as exc:
             raise ToolInputError(f"{what} {value!r}: cannot be read: {exc}") from None
         return text, path.relative_to(self.root).as_posix(), path.parent
@@ -473,46 +490,68 @@ class RapidlintTools:
 
 
 class _SessionProbe:
-    """Registers, for one run, a plugin that keeps the engine's :class:`~rapidlint.engine.Session` (its tasks)."""
+    """A plugin registered once per host that hands each run's :class:`~rapidlint.engine.Session` to the box of
+    the thread that runs it (one probe for all calls: no class or registration per call, so nothing per call
+    is left for the cyclic collector, and calls in other threads do not see each other's box)."""
 
-    def __init__(self, host: Any, box: dict[str, Any]):
-        self.host = host
-        self.box = box
-        self.name = "rapidlint.mcp-session-probe"  # one run at a time (under _RUN_LOCK)
+    name = "rapidlint.mcp-session-probe"
 
-    def __enter__(self) -> "_SessionProbe":
-        from rapidlint.hookspecs import hookimpl
+    def __init__(self) -> None:
+        self.local = threading.local()
 
-        box = self.box
+    def install(self, host: Any) -> None:
+        if host.pm.get_plugin(self.name) is None:
+            host.pm.register(self, name=self.name)
 
-        class _Probe:
-            @hookimpl
-            def rapidlint_session_finish(self, session):
-                box["session"] = session
+    @contextmanager
+    def collect(self, box: dict[str, Any]):
+        self.local.box = box
+        try:
+            yield
+        finally:
+            self.local.box = None
 
-        self.host.pm.register(_Probe(), name=self.name)
-        return self
+    from rapidlint.hookspecs import hookimpl as _hookimpl
 
-    def __exit__(self, *exc: Any) -> None:
-        self.host.pm.unregister(name=self.name)
+    @_hookimpl
+    def rapidlint_session_finish(self, session):
+        box = getattr(self.local, "box", None)
+        if box is not None:
+            box["session"] = session
 
 
-class _cwd:
-    """Run with the working directory at ``path`` (callers hold :data:`_RUN_LOCK`)."""
+class _SharedCwd:
+    """The working directory at the root while any run is in progress; overlapping runs share it (all tool calls
+    of a server use the same root) and the last one to finish restores the old directory."""
 
-    def __init__(self, path: Path):
-        self.path = path
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.users = 0
         self.old = ""
+        self.path: Path | None = None
 
-    def __enter__(self) -> None:
-        self.old = os.getcwd()
-        os.chdir(self.path)
+    @contextmanager
+    def at(self, path: Path):
+        with self.lock:
+            if self.users and self.path != path:
+                raise ToolInputError("another server root is in use in this process")
+            if self.users == 0:
+                self.old = os.getcwd()
+                os.chdir(path)
+                self.path = path
+            self.users += 1
+        try:
+            yield
+        finally:
+            with self.lock:
+                self.users -= 1
+                if self.users == 0:
+                    os.chdir(self.old)
+                    self.path = None
 
-    def __exit__(self, *exc: Any) -> None:
-        os.chdir(self.old)
 
-
-_RUN_LOCK = threading.RLock()
+_SESSIONS = _SessionProbe()
+_CWD = _SharedCwd()
 
 
 def _rounded(values: Any, digits: int) -> list[float]:
@@ -528,7 +567,7 @@ def _looks_like_text(value: str) -> bool:
 
 def _has_table(path: Path) -> bool:
     try:
-        return _RAPIDLINT_TABLE.search(path.read_text(encoding="utf-8", errors="replace")) is not None
+        return _RAPIDLINT_TABLE.search(safe_read.read_text(path, errors="replace")) is not None
     except OSError:
         return False
 
@@ -538,13 +577,18 @@ def _module_file_name(source: str) -> str:
     return f"{m.group(1)}.mod" if m else "input.mod"
 
 
+def _short(message: str, limit: int = 2000) -> str:
+    """A message cut to ``limit`` characters (a 100 kB path argument must not come back whole)."""
+    return message if len(message) <= limit else message[: limit - 20] + " … (message cut)"
+
+
 def _tool_error(exc: BaseException) -> Exception:
     from rapidlint.errors import RapidlintError
     from rapidlint.source import SourceError
 
-    if isinstance(exc, (RapidlintError, SourceError, ToolInputError)):
-        return ToolInputError(str(exc))
-    return ToolInputError(f"internal error in rapidlint: {type(exc).__name__}: {exc}")
+    if isinstance(exc, (RapidlintError, SourceError, ToolInputError, safe_read.UnsafePath)):
+        return ToolInputError(_short(str(exc)))
+    return ToolInputError(_short(f"internal error in rapidlint: {type(exc).__name__}: {exc}"))
 
 
 # ------------------------------------------------------------------------------------------- MCP binding
@@ -569,8 +613,20 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
 
     tools = RapidlintTools(root, no_plugins=no_plugins)
     server = MCPServer(SERVER_NAME, version=__version__, instructions=INSTRUCTIONS, log_level="WARNING")
+    runner = _CallRunner()
 
     def guarded(fn):
+        """A lint tool as a coroutine: it runs in a worker thread under a budget; a cancelled request stops it."""
+        async def call(**kwargs):
+            try:
+                return await runner.run(fn, kwargs)
+            except ToolInputError as exc:
+                raise ToolError(str(exc)) from None
+            except Exception as exc:  # noqa: BLE001 - never crash the server
+                raise ToolError(str(_tool_error(exc))) from None
+        return call
+
+    def quick(fn):
         def call(**kwargs):
             try:
                 return fn(**kwargs)
@@ -583,25 +639,25 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
     @server.tool(description="Lint an ABB RAPID program: structural and semantic checks always, the execution "
                              "tier when a cell is given, task conformance when a specification is given. Returns "
                              "the diagnostics (code, severity, message, hint, location, fix).")
-    def validate_rapid(source: SourceArg = None, path: PathArg = None, cell: CellArg = None, spec: SpecArg = None,
+    async def validate_rapid(source: SourceArg = None, path: PathArg = None, cell: CellArg = None, spec: SpecArg = None,
                        config: ConfigArg = None, file_name: NameArg = None) -> ValidationResult:
-        return guarded(tools.validate_rapid)(source=source, path=path, cell=cell, spec=spec, config=config,
+        return await guarded(tools.validate_rapid)(source=source, path=path, cell=cell, spec=spec, config=config,
                                               file_name=file_name)
 
     @server.tool(description="Simulate an ABB RAPID program in a cell (offline): the execution tier's findings "
                              "(reach, joint limits, configuration, grips and releases, collisions), how the run "
                              "ended, final joint values, where each part ended up and the cycle time.")
-    def simulate_rapid(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
+    async def simulate_rapid(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
                        source: SourceArg = None, path: PathArg = None, config: ConfigArg = None,
                        file_name: NameArg = None) -> SimulationResult:
-        return guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
+        return await guarded(tools.simulate_rapid)(cell=cell, source=source, path=path, config=config,
                                               file_name=file_name)
 
     @server.tool(description="Render the simulated run in a cell as a PNG picture (the 3-D view of rapidlint view: "
                              "cell, robot, TCP paths, parts, findings in place) at a finding, statement or time "
                              "(default: the first error), with a text saying what it shows.",
                  structured_output=False)
-    def render_run(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
+    async def render_run(cell: Annotated[str, Field(description=CellArg.__metadata__[0].description)],
                    source: SourceArg = None, path: PathArg = None, config: ConfigArg = None,
                    file_name: NameArg = None,
                    at: Annotated[str | None, Field(description="What to show: a rule code (RL310), FILE:LINE or "
@@ -610,15 +666,15 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
         from mcp.server.mcpserver.utilities.types import Image
         from mcp.types import TextContent
 
-        text, png = guarded(tools.render_run)(cell=cell, source=source, path=path, config=config,
-                                              file_name=file_name, at=at)
+        text, png = await guarded(tools.render_run)(cell=cell, source=source, path=path, config=config,
+                                                    file_name=file_name, at=at)
         return [TextContent(type="text", text=text), Image(data=png, format="png")]
 
     @server.tool(description="The documentation of one rapidlint rule (by code such as RL204 or by name): what "
                              "it finds, why it matters, an example and how to fix it.")
     def explain_rule(rule: Annotated[str, Field(description="A rule code (RL102) or name (missing-semicolon).",
                                                 min_length=1, max_length=80)]) -> RuleDoc:
-        return guarded(tools.explain_rule)(rule=rule)
+        return quick(tools.explain_rule)(rule=rule)
 
     @server.tool(description="List the installed rapidlint rules, optionally of one tier or matching a selector "
                              "(a code, prefix such as RL2, or name).")
@@ -626,21 +682,57 @@ def build_server(root: str | Path, *, no_plugins: bool = False) -> Any:
                                    Field(description="Only rules of this tier.")] = None,
                    select: Annotated[str | None, Field(description="A selector: code, prefix or rule name.",
                                                        max_length=80)] = None) -> RuleList:
-        return guarded(tools.list_rules)(tier=tier, select=select)
+        return quick(tools.list_rules)(tier=tier, select=select)
 
     @server.tool(description="Lint a RAPID program and build the correction prompt for a language model: the "
                              "findings grouped by routine with hints, the catalog signatures of the instructions "
                              "involved, the task, the program and the instruction to return one complete module.")
-    def build_correction_prompt(source: SourceArg = None, path: PathArg = None,
+    async def build_correction_prompt(source: SourceArg = None, path: PathArg = None,
                                 task: Annotated[str | None, Field(description="What the program must do.",
                                                                   max_length=100_000)] = None,
                                 cell: CellArg = None, spec: SpecArg = None, config: ConfigArg = None,
                                 file_name: NameArg = None) -> CorrectionPrompt:
-        return guarded(tools.build_correction_prompt)(source=source, path=path, task=task, cell=cell, spec=spec,
+        return await guarded(tools.build_correction_prompt)(source=source, path=path, task=task, cell=cell, spec=spec,
                                                       config=config, file_name=file_name)
 
     server.rapidlint_tools = tools  # type: ignore[attr-defined]
     return server
+
+
+class _CallRunner:
+    """Runs lint calls in worker threads: at most :data:`MAX_RUNNING` at once, :data:`MAX_WAITING` waiting, each
+    under :data:`CALL_BUDGET_S` and stopped when its request is cancelled (the thread polls
+    :func:`rapidlint.call_budget.poll`; the event loop is never blocked, so other requests are answered)."""
+
+    def __init__(self) -> None:
+        import anyio
+
+        self.limiter = anyio.CapacityLimiter(MAX_RUNNING)
+        self.pending = 0
+
+    async def run(self, fn: Any, kwargs: dict[str, Any]) -> Any:
+        import anyio
+
+        from rapidlint import call_budget
+
+        if self.pending >= MAX_WAITING + MAX_RUNNING:
+            raise ToolInputError(f"the server is busy ({MAX_RUNNING} calls running, {MAX_WAITING} waiting); "
+                                 "try again shortly")
+        cancel = threading.Event()
+
+        def work() -> Any:
+            with call_budget.scope(cancel, CALL_BUDGET_S):
+                try:
+                    return fn(**kwargs)
+                except call_budget.CallAborted as exc:
+                    raise ToolInputError(f"stopped: {exc.reason}") from None
+
+        self.pending += 1
+        try:
+            return await anyio.to_thread.run_sync(work, limiter=self.limiter, abandon_on_cancel=True)
+        finally:
+            self.pending -= 1
+            cancel.set()  # a cancelled request: the worker stops at its next poll (a finished one: no effect)
 
 
 def serve(root: str | Path, *, no_plugins: bool = False) -> None:
