@@ -17,7 +17,8 @@ How a run goes:
   of the broken text, not news.
 * A rule whose ``requires`` names an input that is not available is skipped; what did not run is recorded once per
   missing input as run metadata (:attr:`Report.not_run`, code ``RL002``: the summary line, JSON and SARIF say
-  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule and its plugin.
+  it), not as a finding — a clean file is clean. A rule that raises becomes one ``RL001`` finding naming the rule
+  and its plugin.
 * Then: ``per_file_ignores`` and the per-file selection, suppression comments (with ``RL003``/``RL004``),
   de-duplication, sorting, and the ``rapidlint_post_process`` hooks.
 """
@@ -33,10 +34,12 @@ from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
+from rapidlint import call_budget
 from rapidlint.config import Config, ConfigResolver, Overrides
 from rapidlint.context import AnalysisFailed, ParsedFile, RuleContext, TaskContext
 from rapidlint.diagnostics import Diagnostic, Edit, Fix, Location, Related, Severity, Tier
 from rapidlint.errors import InputError, RapidlintError, UsageError
+from rapidlint.fixes import withhold_fix
 from rapidlint.plugins import PluginHost
 from rapidlint.report import INPUT_HINTS, NotRun, Report, TaskSummary  # re-exported: they lived here
 from rapidlint.rules.base import Rule, Violation
@@ -47,6 +50,8 @@ from rapidlint.task import Discovered, Discoverer, FileNote, Task, TaskPlan, for
 from rapidlint.task_split import FileOutline, SplitNote, TaskShape, split_programs
 
 FAIL_ON_CHOICES = ("error", "warning", "info", "hint", "never")
+#: Wall-clock limit of one third-party rule on one file or task: a rule that hangs becomes RL001 naming its plugin.
+PLUGIN_RULE_TIME_LIMIT_S = float(os.environ.get("RAPIDLINT_PLUGIN_TIME_LIMIT", "60") or 60)
 
 
 @dataclass
@@ -566,9 +571,25 @@ class _Run:
         return inputs
 
     def _check(self, rule_cls: type[Rule], ctx: RuleContext, task: Task) -> None:
+        call_budget.poll()
+        plugin = self.registry.plugin_of(rule_cls)
+        third_party = not self.host._info(plugin).core
         try:
-            violations = list(ctx.rule.check(ctx) or ())
+            # A third-party rule runs under a time limit (the core's own rules are bounded by design), and its
+            # SystemExit is its failure, not the run's exit status.
+            with call_budget.time_limit(PLUGIN_RULE_TIME_LIMIT_S if third_party else 0):
+                violations = list(ctx.rule.check(ctx) or ())
             diagnostics = [self._to_diagnostic(rule_cls, v, ctx) for v in violations]
+        except (SystemExit, call_budget.TimeLimitExceeded) as exc:
+            if not third_party and not isinstance(exc, SystemExit):
+                raise
+            where = ctx.file.path if ctx.file is not None else f"task {task.name}"
+            what = (f"did not finish within {PLUGIN_RULE_TIME_LIMIT_S:g} s" if isinstance(exc, call_budget.TimeLimitExceeded)
+                    else f"raised SystemExit({exc.code!r})")
+            self._internal_error((ctx.file or task.files[0]).location(None),
+                                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) {what} on {where}; "
+                                 "it was stopped and the run went on")
+            return
         except AnalysisFailed as failed:
             key = (id(task), failed.label)
             entry = self.failed_analyses.setdefault(key, (failed, [], task))
@@ -579,7 +600,6 @@ class _Run:
             raise
         except Exception as exc:  # noqa: BLE001 - one rule's bug must not stop the others
             where = ctx.file.path if ctx.file is not None else f"task {task.name}"
-            plugin = self.registry.plugin_of(rule_cls)
             self._internal_error(
                 (ctx.file or task.files[0]).location(None),
                 f"rule {rule_cls.code} {rule_cls.name} (plugin {plugin!r}) crashed on {where}: "
@@ -715,7 +735,7 @@ class _Run:
                 key = (d.code, d.location, d.message)
                 if key not in seen:
                     seen.add(key)
-                    out.append(d)
+                    out.append(withhold_fix(d, pf) if d.fix is not None else d)
         # files that have suppressions but no findings at all
         for path, pf in files.items():
             if path in by_path or not FileSuppressions.has_directives(pf.source.text):
@@ -725,7 +745,7 @@ class _Run:
             sup = FileSuppressions(pf, self.registry)
             ran = frozenset(self.ran.get(path, set())) | frozenset(
                 r.code for r in self.registry.rules if r.tier is Tier.meta)
-            out.extend(d for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
+            out.extend(withhold_fix(d, pf) for d in sup.meta_diagnostics(enabled & ran) if d.code in enabled)
         return out
 
 

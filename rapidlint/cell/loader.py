@@ -10,6 +10,8 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from rapidlint import safe_read
+
 from . import robot_models
 from .errors import CellError
 from .messages import describe, describe_type_alternatives
@@ -29,7 +31,7 @@ def load_cell(path: str | Path, *, check_robot: bool = True) -> Cell:
     shown = str(path)
     file = Path(path)
     try:
-        raw = file.read_bytes()
+        raw = safe_read.read_bytes(file)
     except OSError as exc:
         raise CellError(f"cannot read cell file: {exc.strerror or exc}", path=shown) from None
     try:
@@ -163,6 +165,9 @@ def _check_robot(cell: Cell, located: Located, path: str | None) -> None:
 def _moc_bounds(moc: Path, robot_name: str, located: Located, path: str | None) -> dict[int, tuple[float, float]]:
     from rapidlint.cfg import CfgError, load_cfg, robot_joint_bounds
 
+    problem = safe_read.problem(moc, "MOC configuration")
+    if problem is not None:  # outside the server root / project: said before the filesystem is asked
+        raise _at(located, path, ("robot", "moc_cfg"), problem)
     if not moc.is_file():
         raise _at(located, path, ("robot", "moc_cfg"), f"MOC configuration {str(moc)!r} does not exist")
     try:

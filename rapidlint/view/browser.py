@@ -14,6 +14,7 @@ import os
 import re
 import shutil
 import tempfile
+import threading
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator
@@ -88,11 +89,32 @@ class Page:
             raise BrowserError("the page failed in the browser: " + "; ".join(errors))
 
 
+_THREAD = threading.local()
+
+
+def _driver_start(sync_playwright: Any) -> Any:
+    """Playwright's driver for this thread, started on first use: its sync API runs one event loop per thread, so
+    several browsers open at once in one thread (the tests: a page, and Chromium without WebGL) share it."""
+    if getattr(_THREAD, "users", 0) == 0:
+        _THREAD.driver = sync_playwright().start()
+        _THREAD.users = 0
+    _THREAD.users += 1
+    return _THREAD.driver
+
+
+def _driver_stop() -> None:
+    _THREAD.users -= 1
+    if _THREAD.users == 0:
+        driver, _THREAD.driver = _THREAD.driver, None
+        driver.stop()
+
+
 class Browser:
     """A headless Chromium with its own empty profile, offline; open pages with :meth:`open`. A context manager."""
 
-    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE):
+    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE, extra_args: tuple[str, ...] = ()):
         self.size = size
+        self.extra_args = extra_args
         self._pw: Any = None
         self._context: Any = None
         self._tmp: Any = None
@@ -105,10 +127,10 @@ class Browser:
         from playwright.sync_api import sync_playwright
 
         self._tmp = tempfile.TemporaryDirectory(prefix="rapidlint-chromium-")
-        self._pw = sync_playwright().start()
+        self._pw = _driver_start(sync_playwright)
         try:
             self._context = self._pw.chromium.launch_persistent_context(
-                self._tmp.name, executable_path=find_browser(), headless=True, args=list(FLAGS),
+                self._tmp.name, executable_path=find_browser(), headless=True, args=[*FLAGS, *self.extra_args],
                 viewport={"width": self.size[0], "height": self.size[1]}, offline=True)
         except PlaywrightError as exc:
             self.__exit__()
@@ -120,19 +142,22 @@ class Browser:
             if self._context is not None:
                 self._context.close()
             if self._pw is not None:
-                self._pw.stop()
+                _driver_stop()
         finally:
             self._context = self._pw = None
             if self._tmp is not None:
                 self._tmp.cleanup()
                 self._tmp = None
 
-    def open(self, html_path: str | Path, size: tuple[int, int] | None = None) -> Page:
-        """A new tab with the page file, once it has drawn its first frame (close it with ``page.page.close()``)."""
+    def open(self, html_path: str | Path, size: tuple[int, int] | None = None, *, check: bool = True) -> Page:
+        """A new tab with the page file, once it has drawn its first frame (close it with ``page.page.close()``).
+        ``check=False``: return the page even when it reports an error (tests of the failure)."""
         page = Page(self._context.new_page())
         if size is not None:
             page.page.set_viewport_size({"width": size[0], "height": size[1]})
         page.page.goto(Path(html_path).resolve().as_uri())
+        if not check:
+            return page
         try:
             page.wait_ready()
         except BrowserError:
