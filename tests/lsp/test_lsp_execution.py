@@ -21,8 +21,12 @@ async def test_simulation_findings_arrive_and_go_stale(tmp_path: Path):
     task.mkdir()
     module = task / "green_out_of_reach.mod"
     shutil.copy(ROOT / "fixtures" / "programs" / "seed" / "green_out_of_reach.mod", module)
-    cell = (ROOT / "fixtures" / "cells" / "seed_pick_place.yaml").as_posix()  # beside the MOC.cfg it names
-    (task / "rapidlint.toml").write_text(f'cell = "{cell}"\n')
+    # A configuration reads only files inside its project tree: the cell comes along, with the MOC.cfg it names.
+    (task / "cells").mkdir()
+    (task / "cfg").mkdir()
+    shutil.copy(ROOT / "fixtures" / "cells" / "seed_pick_place.yaml", task / "cells" / "seed_pick_place.yaml")
+    shutil.copy(ROOT / "fixtures" / "cfg" / "MOC.cfg", task / "cfg" / "MOC.cfg")
+    (task / "rapidlint.toml").write_text('cell = "cells/seed_pick_place.yaml"\n')
     client = await start(task)
     try:
         uri = open_doc(client, module)
