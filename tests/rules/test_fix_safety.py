@@ -34,7 +34,97 @@ def _m(body: str, decls: str = "") -> str:
     return f"MODULE m\n{decls}  PROC main()\n{body}  ENDPROC\nENDMODULE\n"
 
 
+def _seed_release_fixed() -> str:
+    text = (Path(__file__).resolve().parents[2] / "fixtures/programs/seed/green_release_offset.mod").read_text()
+    return text.replace("MoveL Offs(pDrop, 0, 0, 40)", "MoveL Offs(pDrop, 0, 0, 140)")
+
+
 CASES = [
+    Case("RL310", "unsafe",
+         (Path(__file__).resolve().parents[2] / "fixtures/programs/seed/green_release_offset.mod").read_text(),
+         _seed_release_fixed(),
+         "it moves the robot: the release is 100 mm higher"),
+    # issue 11: repairs of syntax, arguments, names and values (rapidlint/semantic/arg_repair.py, value_repair.py)
+    Case('RL101', 'unsafe',
+         'MODULE m\n  PROC main()\n    FOR i IN range(1, 5) DO\n      TPWrite "i" \\Num:=i;\n    ENDFOR\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    FOR i FROM 1 TO 4 DO\n      TPWrite "i" \\Num:=i;\n    ENDFOR\n  ENDPROC\nENDMODULE\n',
+         "Python's range(1, 5) stops before 5, RAPID's TO includes its end: FROM 1 TO 4 is the same loop, but the edit rewrites a header the parser could not read"),
+    Case('RL102', 'safe',
+         'MODULE m\n  PROC main()\n    reg1 := 1\n    reg2 := 2;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    reg1 := 1;\n    reg2 := 2;\n  ENDPROC\nENDMODULE\n',
+         'a statement ends at the line break the author wrote; the `;` only says so'),
+    Case('RL103', 'safe',
+         'MODULE m\n  PROC main()\n    IF reg1 = 1\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    IF reg1 = 1 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'the block below and its ENDIF say it is an IF … THEN block'),
+    Case('RL104', 'safe',
+         'MODULE m\n  PROC main()\n    IF reg1 == 1 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    IF reg1 = 1 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         "`==` can only mean RAPID's comparison `=`"),
+    Case('RL105', 'unsafe',
+         'MODULE m\n  PROC main()\n    // go\n    Stop;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    ! go\n    Stop;\n  ENDPROC\nENDMODULE\n',
+         'the text becomes a `!` comment; what the author meant by it is a guess'),
+    Case('RL107', 'safe',
+         'MODULE m\n  PROC main()\n    IF reg1 = 1 THEN\n      Stop;\n    ELSE IF reg1 = 2 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    IF reg1 = 1 THEN\n      Stop;\n    ELSEIF reg1 = 2 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'with one ENDIF for two IFs the only reading is one IF/ELSEIF chain'),
+    Case('RL107', 'unsafe',
+         'MODULE m\n  PROC main()\n    Stop;\n  ENDPROC\n',
+         'MODULE m\n  PROC main()\n    Stop;\n  ENDPROC\n\nENDMODULE\n',
+         'where the module was meant to end is a guess (here: the end of the file)'),
+    Case('RL109', 'unsafe',
+         'MODULE m\n  PROC main()\n    TPWrite "done;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    TPWrite "done;"\n  ENDPROC\nENDMODULE\n',
+         'the string may have been meant to end elsewhere on the line'),
+    Case('RL200', 'unsafe',
+         'MODULE m\n  PROC main()\n    SetDigitalOutput doGrip, 1;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    SetDO doGrip, 1;\n  ENDPROC\nENDMODULE\n',
+         'the program may call a routine of a module that is not given'),
+    Case('RL201', 'unsafe',
+         'MODULE m\n  PROC main()\n    IF DIRead(diPart) = 1 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    IF DInput(diPart) = 1 THEN\n      Stop;\n    ENDIF\n  ENDPROC\nENDMODULE\n',
+         'a rename to the built-in the name and arguments point at; a FUNC of a missing module is possible'),
+    Case('RL240', 'unsafe',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, v100, z10, tGrip \\Speed:=30;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, v100 \\V:=30, z10, tGrip;\n  ENDPROC\nENDMODULE\n',
+         '\\V:=30 sets the TCP speed to 30 mm/s: what \\Speed most likely meant, but a guess'),
+    Case('RL241', 'unsafe',
+         'MODULE m\n  CONST jointtarget j := [[0,0,0,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveAbsJ j, v200, tool0;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  CONST jointtarget j := [[0,0,0,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveAbsJ j, v200, fine, tool0;\n  ENDPROC\nENDMODULE\n',
+         'it picks the zone (`fine`, a stop point)'),
+    Case('RL242', 'safe',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, v100, z10, tGrip, wobj0;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, v100, z10, tGrip \\WObj:=wobj0;\n  ENDPROC\nENDMODULE\n',
+         "only \\WObj takes a wobjdata: the value is the author's, only its form changes"),
+    Case('RL242', 'unsafe',
+         'MODULE m\n  PROC main()\n    WaitDI diPart, 1, 5;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    WaitDI diPart, 1 \\MaxTime:=5;\n  ENDPROC\nENDMODULE\n',
+         'several optional parameters take a num (\\MaxTime, \\VisualizeTime): the first is chosen'),
+    Case('RL250', 'safe',
+         'MODULE m\n  PROC main()\n    WHILE reg1 DO\n      reg1 := reg1 - 1;\n    ENDWHILE\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    WHILE reg1 <> 0 DO\n      reg1 := reg1 - 1;\n    ENDWHILE\n  ENDPROC\nENDMODULE\n',
+         'a number as a condition means not zero, as in the languages it comes from'),
+    Case('RL252', 'safe',
+         'MODULE m\n  VAR bool bDone := 0;\n  PROC main()\n    bDone := TRUE;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  VAR bool bDone := FALSE;\n  PROC main()\n    bDone := TRUE;\n  ENDPROC\nENDMODULE\n',
+         '0 is false where the author comes from; FALSE is the same value in RAPID'),
+    Case('RL253', 'safe',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, 100, z10, tGrip;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PERS tooldata tGrip := [TRUE,[[0,0,100],[1,0,0,0]],[1,[0,0,50],[1,0,0,0],0,0,0]];\n  CONST robtarget p := [[500,0,400],[0,0,1,0],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]];\n  PROC main()\n    MoveL p, v100, z10, tGrip;\n  ENDPROC\nENDMODULE\n',
+         'v100 is the predefined speed of 100 mm/s the number names'),
+    Case('RL255', 'unsafe',
+         'MODULE m\n  VAR num a{3} := [10, 20];\n  PROC main()\n    reg1 := a{1};\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  VAR num a{3} := [10, 20, 20];\n  PROC main()\n    reg1 := a{1};\n  ENDPROC\nENDMODULE\n',
+         'the missing element is filled with the last one: a guess'),
+    Case('RL257', 'unsafe',
+         'MODULE m\n  PROC main()\n    TPWrite "n=" + reg1;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    TPWrite "n=" + NumToStr(reg1, 0);\n  ENDPROC\nENDMODULE\n',
+         'NumToStr chooses 0 decimals'),
+    Case('RL263', 'unsafe',
+         'MODULE m\n  PROC main()\n    RETURN 0;\n  ENDPROC\nENDMODULE\n',
+         'MODULE m\n  PROC main()\n    RETURN;\n  ENDPROC\nENDMODULE\n',
+         'the value may have been meant for a FUNC'),
     Case("RL003", "safe",
          _m("    Stop; ! rapidlint: ignore[RL217]\n"),
          _m("    Stop;\n"),
@@ -91,7 +181,13 @@ CASES = [
 
 def _linter(code: str) -> Linter:
     # RL003 reports a suppression of an enabled rule that suppresses nothing: enable the suppressed rule too
-    return Linter(config=Config(select=[code, "RL217"] if code == "RL003" else [code]), no_plugins=True)
+    inputs = None
+    if code.startswith("RL3"):  # execution rules run in the seed cell
+        from rapidlint.cell import load_cell
+
+        inputs = {"cell": load_cell(Path(__file__).resolve().parents[2] / "fixtures" / "cells" / "seed_pick_place.yaml")}
+    return Linter(config=Config(select=[code, "RL217"] if code == "RL003" else [code]), no_plugins=True,
+                  inputs=inputs)
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: f"{c.code}-{c.applicability}")
