@@ -139,7 +139,8 @@ def test_rl204_hint_names_a_place_the_configuration_accepts(tmp_path):
 
 
 SIGNAL_INIT = "  VAR signaldi diBox := 1;\n"
-BROKEN = "MODULE m\n" + SIGNAL_INIT + "  PROC main()\n    WaitTime 1\n    Stop;\n  ENDPROC\nENDMODULE\n"
+# a syntax error the parser has no repair for (a missing `;` it would insert, and that fix would apply first)
+BROKEN = "MODULE m\n" + SIGNAL_INIT + "  PROC main()\n    WaitTime 1 +;\n    Stop;\n  ENDPROC\nENDMODULE\n"
 FIXABLE = "MODULE m\n" + SIGNAL_INIT + "  PROC main()\n    WaitTime 1;\n    Stop;\n  ENDPROC\nENDMODULE\n"
 
 
@@ -162,11 +163,11 @@ def test_withheld_fix_says_why_and_where(tmp_path):
     assert "(1 fix withheld: its file has a syntax error; --diff says where.)" in out
     data = json.loads(run("m.mod", "--output-format", "json", cwd=tmp_path)[1])
     (d,) = [d for d in data["diagnostics"] if d["code"] == "RL223"]
-    assert d["fix"] is None and d["fix_withheld"].startswith("the file has a syntax error at 4:14 (expected `;`")
+    assert d["fix"] is None and d["fix_withheld"].startswith("the file has a syntax error at 4:17 (unexpected `;`")
     for flag in ("--diff", "--fix"):
         code, out, err = run("m.mod", flag, cwd=tmp_path)
-        assert ("rapidlint: m.mod:2:25: RL223 not fixed: the file has a syntax error at 4:14 (expected `;` at the "
-                "end of the statement); fixes are applied only to files that parse") in err
+        assert ("rapidlint: m.mod:2:25: RL223 not fixed: the file has a syntax error at 4:17 (unexpected `;`; "
+                "expected an expression); fixes are applied only to files that parse") in err
     assert "No fixes available (1 withheld, see above)." in run("m.mod", "--diff", cwd=tmp_path)[2]
     assert (tmp_path / "m.mod").read_text() == BROKEN
 

@@ -48,7 +48,7 @@ class NumberOutOfRange(Rule):
             if out_of_num_range(node.value):
                 if math.isfinite(node.value):
                     yield Violation(f"{node.text} is beyond the range of num (±3.4E38); only a dnum holds it",
-                                    node.span, hint="check the exponent; a num holds at most 3.40282347E+38")
+                                    node.span, hint="check the exponent; a num holds at most `3.40282347E+38`")
                 else:
                     yield Violation(f"{node.text} is beyond the range of every RAPID number type (dnum: ±1.8E308)",
-                                    node.span, severity=Severity.error, hint="check the exponent")
+                                    node.span, severity=Severity.error, hint="check the exponent: a num holds at most `3.40282347E+38`")
