@@ -17,13 +17,17 @@ pytestmark = pytest.mark.asyncio
 
 
 async def test_simulation_findings_arrive_and_go_stale(tmp_path: Path):
-    task = tmp_path / "cell_task"
-    task.mkdir()
+    # a project holding the program, the cell and the MOC.cfg the cell names (configured inputs must lie in it)
+    project = tmp_path / "project"
+    task = project / "program"
+    task.mkdir(parents=True)
     module = task / "green_out_of_reach.mod"
     shutil.copy(ROOT / "fixtures" / "programs" / "seed" / "green_out_of_reach.mod", module)
-    cell = (ROOT / "fixtures" / "cells" / "seed_pick_place.yaml").as_posix()  # beside the MOC.cfg it names
-    (task / "rapidlint.toml").write_text(f'cell = "{cell}"\n')
-    client = await start(task)
+    (project / "cells").mkdir()
+    shutil.copy(ROOT / "fixtures" / "cells" / "seed_pick_place.yaml", project / "cells")
+    shutil.copytree(ROOT / "fixtures" / "cfg", project / "cfg")
+    (project / "rapidlint.toml").write_text('cell = "cells/seed_pick_place.yaml"\n')
+    client = await start(project)
     try:
         uri = open_doc(client, module)
         ds = await wait_diagnostics(client, module, lambda ds: "RL300" in codes(ds), timeout=240)
