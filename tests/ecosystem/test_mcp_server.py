@@ -128,7 +128,8 @@ def test_validate_path_and_clean_program(root):
     assert ok.clean and not [d for d in ok.diagnostics if d.severity.value in ("error", "warning")]
 
 
-WARNS_ONLY = "MODULE Warn\n  PROC main()\n    VAR num nUnused;\n    WaitTime 1;\n  ENDPROC\nENDMODULE\n"
+# a wait without \MaxTime (RL282) is a warning: it can hang on some data (an unused VAR is only info)
+WARNS_ONLY = "MODULE Warn\n  PROC main()\n    WaitDI diReady, 1;\n  ENDPROC\nENDMODULE\n"
 
 
 @pytest.mark.parametrize("config", [None, 'fail-on = "warning"'])
@@ -217,6 +218,7 @@ def test_build_correction_prompt(root, broken_pick):
     ("validate_rapid", {"source": "MODULE m\nENDMODULE\n", "file_name": "../x.mod"}, "plain file name"),
     ("simulate_rapid", {"source": "MODULE m\nENDMODULE\n", "cell": "  "}, "needs a cell"),
     ("explain_rule", {"rule": "RL1O2"}, "did you mean RL102"),
+    ("explain_rule", {"rule": "RL999"}, "no rule has the code or name 'RL999'; list_rules lists them"),
     ("list_rules", {"select": "ZZ9"}, "unknown rule code"),
     ("list_rules", {"tier": "quantum"}, "tier"),
 ])
