@@ -95,7 +95,10 @@ def check(path: str | Path, what: str = "path", *, base: Path | None = None,
         raise UnsafePath(f"{what}: the path contains a NUL character")
     if len(text) > MAX_PATH_CHARS:
         raise UnsafePath(f"{what}: the path is {len(text)} characters long (at most {MAX_PATH_CHARS})")
-    p = Path(text).expanduser() if text.startswith("~") else Path(text)
+    try:
+        p = Path(text).expanduser() if text.startswith("~") else Path(text)
+    except (RuntimeError, KeyError):  # `~nobody-such/x`: no home directory for that user
+        raise UnsafePath(f"{what}: the path cannot be resolved") from None
     if not p.is_absolute() and base is not None:
         p = base / p
     try:

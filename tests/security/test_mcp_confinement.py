@@ -135,7 +135,8 @@ def test_symlink_inside_the_root_to_a_file_outside(world):
     assert SECRET not in out and "outside the server root" in out
 
 
-@pytest.mark.parametrize("path", ["prog/x\x00.mod", "a" * 100_000, "prog/" + "x/" * 30_000 + "y.mod"])
+@pytest.mark.parametrize("path", ["prog/x\x00.mod", "a" * 100_000, "prog/" + "x/" * 30_000 + "y.mod",
+                                  "~no-such-user-here/x.mod"])
 def test_malformed_paths_are_a_clear_tool_error(world, path):
     root, _ = world
     tools = RapidlintTools(root, no_plugins=True)
