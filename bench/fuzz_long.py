@@ -309,13 +309,15 @@ def _counting(body, state):
     return counted
 
 
-def run_hypothesis(seconds: float, failures: Failures) -> list[tuple[str, int, int]]:
+def run_hypothesis(seconds: float, failures: Failures, only: str | None = None) -> list[tuple[str, int, int]]:
     from hypothesis import HealthCheck, Phase, given, settings
 
     from tests.reliability.mutations import seed_files
 
     seeds = seed_files(max_bytes=None)
     props, _ = _hypothesis_properties(seeds)
+    if only:
+        props = [p for p in props if only in p[0]]
     rows = []
     share = seconds / len(props)
     for name, strategy, body in props:
@@ -420,6 +422,7 @@ def main() -> int:
                     help="auto: hypothesis, then atheris if installed")
     ap.add_argument("--atheris-share", type=float, default=0.4,
                     help="fraction of the time given to atheris in auto mode (default 0.4)")
+    ap.add_argument("--property", help="hypothesis: run only the properties whose name contains this")
     ap.add_argument("--atheris-exec", action="store_true",
                     help="atheris lints every input with the seed cell (the execution tier runs the mutants)")
     args = ap.parse_args()
@@ -435,7 +438,7 @@ def main() -> int:
     start = time.monotonic()
     if hyp_seconds > 0:
         print(f"hypothesis: {hyp_seconds:.0f} s over the structured properties", flush=True)
-        rows += run_hypothesis(hyp_seconds, failures)
+        rows += run_hypothesis(hyp_seconds, failures, args.property)
     if use_atheris:
         seconds = max(10.0, total - (time.monotonic() - start))
         print(f"atheris: {seconds:.0f} s of coverage-guided byte fuzzing", flush=True)
