@@ -128,7 +128,7 @@ def test_validate_path_and_clean_program(root):
     assert ok.clean and not [d for d in ok.diagnostics if d.severity.value in ("error", "warning")]
 
 
-WARNS_ONLY = "MODULE Warn\n  PROC main()\n    VAR num nUnused;\n    WaitTime 1;\n  ENDPROC\nENDMODULE\n"
+WARNS_ONLY = "MODULE Warn\n  PROC main()\n    WaitDI diStart, 1;\n  ENDPROC\nENDMODULE\n"  # RL282: a warning
 
 
 @pytest.mark.parametrize("config", [None, 'fail-on = "warning"'])
