@@ -12,8 +12,9 @@ takes a snapshot at every statement boundary. At a bad token the recovery, in th
 4. otherwise returns to the last statement boundary and skips to the end of the broken statement, keeping an
    ``IF``/``WHILE``/``FOR`` header's block open so its ``ENDIF`` still matches.
 
-Foreign comments (``//``, ``/* */``) and foreign error handling (``TRY``/``CATCH``, ``ON ERROR``) are recognised
-before parsing and reported once each. Only the first error of a statement is reported.
+Damaged units — a brace block, ``ELSE IF``, a broken parameter or declaration — are repaired whole with one
+finding each (:mod:`.repairs`). Constructs of other languages and pasted text are recognised before parsing and
+reported once each (:mod:`.prefilter`). Only the first error of a statement is reported.
 """
 
 from __future__ import annotations
@@ -23,11 +24,14 @@ from dataclasses import dataclass
 from rapidlint.source import SourceFile
 from rapidlint.syntax import ast
 from rapidlint.syntax import problems as P
-from rapidlint.syntax.repairs import for_in_repair
+from rapidlint.syntax.foreign_for import for_in_repair
 from rapidlint.syntax.ast import Span
 from rapidlint.syntax.lalr import Driver, ParseFailure
 from rapidlint.syntax.lexer import Tok
+from rapidlint.syntax.messages import describe, expected_text
+from rapidlint.syntax.prefilter import Prefilter
 from rapidlint.syntax.problems import SyntaxProblem
+from rapidlint.syntax.repairs import LINE_SYNC, SYNC_AFTER, UnitRepairs
 
 MAX_PROBLEMS_PER_FILE = 500
 
@@ -35,79 +39,18 @@ ROUTINE_START = {"PROC", "FUNC", "TRAP"}
 ROUTINE_END = {"ENDPROC": "PROC", "ENDFUNC": "FUNC", "ENDTRAP": "TRAP"}
 BLOCK_OPEN = {"IF": "ENDIF", "FOR": "ENDFOR", "WHILE": "ENDWHILE", "TEST": "ENDTEST", "RECORD": "ENDRECORD"}
 BLOCK_END = {"ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "ENDRECORD"}
-# Tokens after which the parser stands between two statements: snapshots are taken there.
-SYNC_AFTER = {"SEMICOLON", "THEN", "DO", "ELSE", "ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "COLON", "ENDRECORD"}
 # Tokens that start a module item: recovery can go back to them to skip a whole broken RECORD.
-BRACE_CLOSER = {"IF": "ENDIF", "ELSEIF": "ENDIF", "WHILE": "ENDWHILE", "FOR": "ENDFOR"}
 ITEM_START = {"RECORD", "ALIAS", "LOCAL", "TASK", "VAR", "PERS", "CONST"}
-# Tokens that start a statement or a clause: panic-mode skipping stops before them when they begin a line.
-LINE_SYNC = {
-    "IF", "ELSEIF", "ELSE", "ENDIF", "FOR", "ENDFOR", "WHILE", "ENDWHILE", "TEST", "CASE", "DEFAULT", "ENDTEST",
-    "GOTO", "RETURN", "RAISE", "EXIT", "RETRY", "TRYNEXT", "CONNECT", "ERROR", "BACKWARD", "UNDO", "ENDPROC",
-    "ENDFUNC", "ENDTRAP", "VAR", "PERS", "CONST", "NAME", "PLACEHOLDER",
-}
+# SYNC_AFTER (tokens after which the parser stands between two statements: snapshots are taken there) and
+# LINE_SYNC (tokens that start a statement or a clause: panic-mode skipping stops before them when they begin a
+# line) live in repairs.py, which uses them too.
 
-RAPID_SPELLING = {
-    "SEMICOLON": "`;`", "COMMA": "`,`", "LPAR": "`(`", "RPAR": "`)`", "LSQB": "`[`", "RSQB": "`]`",
-    "LBRACE": "`{`", "RBRACE": "`}`", "COLON": "`:`", "DOT": "`.`", "BACKSLASH": "`\\`", "VBAR": "`|`",
-    "QMARK": "`?`", "PERCENT": "`%`", "REL_OP": "a comparison", "ADD_OP": "`+`/`-`", "STAR": "`*`",
-    "SLASH": "`/`", "NAME": "a name", "NUMBER": "a number", "STRING": "a string", "PLACEHOLDER": "a placeholder",
-    "$END": "the end of the file",
-}
 FOREIGN_OPERATORS = {
     "==": ("REL_OP", "=", "RAPID compares with a single `=`"),
     "!=": ("REL_OP", "<>", "RAPID writes 'not equal' as `<>`"),
     "&&": ("AND", "AND", "RAPID's logical and is the keyword `AND`"),
     "||": ("OR", "OR", "RAPID's logical or is the keyword `OR`"),
 }
-FOREIGN_KEYWORDS = {
-    "ELSIF": "ELSEIF", "ELIF": "ELSEIF", "ELSE_IF": "ELSEIF", "ELSEIF_": "ELSEIF",
-    "END_IF": "ENDIF", "END_FOR": "ENDFOR", "END_WHILE": "ENDWHILE", "END_TEST": "ENDTEST", "END_CASE": "ENDTEST",
-    "END_PROC": "ENDPROC", "END_FUNC": "ENDFUNC", "END_TRAP": "ENDTRAP", "END_MODULE": "ENDMODULE",
-    "END_RECORD": "ENDRECORD", "ENDFUNCTION": "ENDFUNC", "END_FUNCTION": "ENDFUNC", "ENDPROCEDURE": "ENDPROC",
-    "END_PROCEDURE": "ENDPROC",
-}
-FOREIGN_KEYWORD_HINT = ("RAPID's keywords are one word: ELSEIF, ENDIF, ENDFOR, ENDWHILE, ENDTEST, ENDPROC, ENDFUNC, "
-                        "ENDTRAP, ENDMODULE")
-FOREIGN_ERROR_WORDS = {"TRY", "CATCH", "ENDTRY", "END_TRY", "FINALLY", "EXCEPT", "THROW"}
-ERROR_HANDLER_HINT = (
-    "RAPID has no TRY/CATCH: put an ERROR handler at the end of the routine, before ENDPROC — "
-    "`ERROR IF ERRNO = ERR_X THEN … RETRY; ENDIF` — and use RAISE to pass an error on"
-)
-
-
-def describe(tok: Tok) -> str:
-    if tok.type == "$END":
-        return "the end of the file"
-    if tok.type in ("NAME", "NUMBER", "STRING", "PLACEHOLDER"):
-        return f"`{tok.value}`"
-    return f"`{tok.value}`" if tok.value else tok.type
-
-
-_EXPRESSION_START = {"NAME", "NUMBER", "STRING", "LPAR", "LSQB", "NOT", "ADD_OP", "TRUE", "FALSE", "PLACEHOLDER"}
-
-
-def expected_text(expected: frozenset[str], spelling: dict[str, str] | None = None) -> str:
-    words = []
-    if {"NAME", "NUMBER", "STRING"} <= expected:
-        words.append("an expression")
-        expected = expected - _EXPRESSION_START
-    for term in sorted(expected, key=_expected_order):
-        if term.startswith("__") or term == "$END":
-            continue
-        words.append(RAPID_SPELLING.get(term) or (spelling or {}).get(term) or term)
-        if len(words) == 6:
-            break
-    if not words:
-        return ""
-    if len(words) == 1:
-        return words[0]
-    return ", ".join(words[:-1]) + " or " + words[-1]
-
-
-def _expected_order(term: str) -> tuple[int, str]:
-    priority = {"SEMICOLON": 0, "THEN": 1, "DO": 1, "RPAR": 2, "RSQB": 2, "RBRACE": 2, "COMMA": 3}
-    return priority.get(term, 5), term
 
 
 class _Retokenized(Exception):
@@ -125,7 +68,7 @@ class _Chunk:
     tokens: list[Tok]
 
 
-class _Recovery:
+class _Recovery(Prefilter, UnitRepairs):
     def __init__(self, parser, source: SourceFile) -> None:
         self.parser = parser
         self.source = source
@@ -149,202 +92,6 @@ class _Recovery:
 
     def line(self, offset: int) -> int:
         return self.lines.line_col(offset)[0]
-
-    # -- pre-filtering of constructs from other languages ---------------------------------------------------
-    def prefilter(self, tokens: list[Tok]) -> list[Tok]:
-        out: list[Tok] = []
-        i = 0
-        n = len(tokens)
-        line_of = self.line
-        # Routine names the file declares: `try "init";` calls a user PROC named try, it is not TRY/CATCH.
-        routines = {tokens[k + 1].value.upper() for k in range(n - 1)
-                    if tokens[k].type in ROUTINE_START and tokens[k + 1].type == "NAME"}
-        while i < n:
-            tok = tokens[i]
-            if tok.type == "NAME" and self.glued_module(tokens, i):
-                cut = tok.start_pos + len(tok.value) - len("MODULE")
-                head, module_tok = tok.value[:-len("MODULE")], Tok("MODULE", tok.value[-len("MODULE"):], cut, tok.end_pos)
-                name = tokens[i + 1]
-                self.report(P.UNEXPECTED_TOKEN, f"`MODULE {name.value}` starts in the middle of line "
-                            f"{line_of(tok.start_pos)}, glued to `{head}`: the text of a second module was pasted "
-                            "into this one", tok.start_pos, name.end_pos,
-                            f"put module {name.value} in a file of its own, and restore the text it cut in two "
-                            "(the rest follows its ENDMODULE)")
-                self.glued.add(cut)
-                out.append(Tok("NAME", head, tok.start_pos, cut))
-                out.append(module_tok)
-                i += 1
-                continue
-            first_on_line = not out or line_of(out[-1].end_pos) != line_of(tok.start_pos)
-            nxt = tokens[i + 1] if i + 1 < n else None
-            # `//` comment: drop the rest of the line.
-            if tok.type == "SLASH" and nxt is not None and nxt.type in ("SLASH", "STAR") and nxt.start_pos == tok.end_pos:
-                if nxt.type == "SLASH":
-                    line = line_of(tok.start_pos)
-                    j = i
-                    while j < n and line_of(tokens[j].start_pos) == line:
-                        j += 1
-                    self.report(P.FOREIGN_COMMENT, "`//` does not start a comment in RAPID", tok.start_pos,
-                                nxt.end_pos, "RAPID comments start with `!` and run to the end of the line",
-                                (tok.start_pos, nxt.end_pos, "!"), "Replace `//` with `!`")
-                else:  # /* … */
-                    j = i + 2
-                    while j + 1 < n and not (tokens[j].type == "STAR" and tokens[j + 1].type == "SLASH"):
-                        j += 1
-                    j = min(j + 2, n)
-                    self.report(P.FOREIGN_COMMENT, "`/* … */` block comments do not exist in RAPID",
-                                tok.start_pos, tokens[j - 1].end_pos,
-                                "write each comment line with `!` at its start")
-                i = j
-                continue
-            if tok.type == "BADCHAR" and tok.value == "#" and first_on_line:
-                line = line_of(tok.start_pos)
-                j = i
-                while j < n and line_of(tokens[j].start_pos) == line:
-                    j += 1
-                self.report(P.FOREIGN_COMMENT, "`#` does not start a comment in RAPID", tok.start_pos, tok.end_pos,
-                            "RAPID comments start with `!`", (tok.start_pos, tok.end_pos, "!"), "Replace `#` with `!`")
-                i = j
-                continue
-            # TRY / CATCH / ON ERROR: report, drop the keyword line, keep the statements inside.
-            if (first_on_line and tok.type == "NAME" and tok.value.upper() in FOREIGN_ERROR_WORDS
-                    and not self.is_call(tokens, i, routines)):
-                word = tok.value.upper()
-                if word == "THROW":
-                    j = i
-                    while j < n and tokens[j].type != "SEMICOLON":
-                        j += 1
-                    self.report(P.FOREIGN_ERROR_HANDLING, "`throw` is not RAPID", tok.start_pos, tok.end_pos,
-                                "raise an error with `RAISE ERR_X;` (book your own number with BookErrNo)")
-                    i = j + 1
-                    continue
-                line = line_of(tok.start_pos)
-                j = i + 1
-                while j < n and line_of(tokens[j].start_pos) == line and tokens[j].type in (
-                        "LBRACE", "RBRACE", "LPAR", "RPAR", "NAME", "COLON", "SEMICOLON"):
-                    j += 1
-                # One finding per TRY … ENDTRY construct: CATCH/FINALLY/ENDTRY after a TRY are part of it.
-                if word == "TRY" or not self.in_try:
-                    self.report(P.FOREIGN_ERROR_HANDLING,
-                                f"`{tok.value}` is not RAPID: RAPID has no TRY/CATCH blocks",
-                                tok.start_pos, tok.end_pos, ERROR_HANDLER_HINT)
-                self.in_try = word not in ("ENDTRY", "END_TRY")
-                i = j
-                continue
-            if (first_on_line and tok.type == "NAME" and tok.value.upper() == "ON" and nxt is not None
-                    and nxt.type == "ERROR" and line_of(nxt.start_pos) == line_of(tok.start_pos)):
-                line = line_of(tok.start_pos)
-                j = i
-                while j < n and line_of(tokens[j].start_pos) == line:
-                    j += 1
-                self.report(P.FOREIGN_ERROR_HANDLING, "`ON ERROR` is not RAPID", tok.start_pos, nxt.end_pos,
-                            ERROR_HANDLER_HINT)
-                i = j
-                continue
-            # END_IF, ELSIF, END_PROC …: keywords of other languages (or RAPID's written apart) that stand where
-            # RAPID's keyword belongs; one finding each, read as the keyword.
-            keyword = self.foreign_keyword(tokens, i) if first_on_line and tok.type == "NAME" else None
-            if keyword is not None:
-                self.report(P.UNEXPECTED_TOKEN, f"`{tok.value}` is not a RAPID keyword: write {keyword}",
-                            tok.start_pos, tok.end_pos, FOREIGN_KEYWORD_HINT,
-                            (tok.start_pos, tok.end_pos, keyword), f"Replace `{tok.value}` with {keyword}")
-                out.append(Tok(keyword, tok.value, tok.start_pos, tok.end_pos))
-                i += 1
-                continue
-            # `...` / `…` standing for left-out code: one placeholder token, reported by the template-token rule.
-            if (tok.type == "DOT" and i + 2 < n and tokens[i + 1].type == "DOT" and tokens[i + 2].type == "DOT"
-                    and tokens[i + 1].start_pos == tok.end_pos and tokens[i + 2].start_pos == tokens[i + 1].end_pos):
-                out.append(Tok("PLACEHOLDER", "...", tok.start_pos, tokens[i + 2].end_pos))
-                i += 3
-                continue
-            if tok.type == "BADCHAR" and tok.value == "\u2026":
-                out.append(Tok("PLACEHOLDER", tok.value, tok.start_pos, tok.end_pos))
-                i += 1
-                continue
-            # {{template}} tokens: one placeholder token, reported by the template-token rule.
-            if tok.type == "LBRACE" and nxt is not None and nxt.type == "LBRACE" and nxt.start_pos == tok.end_pos:
-                j = i + 2
-                while j + 1 < n and not (tokens[j].type == "RBRACE" and tokens[j + 1].type == "RBRACE"):
-                    j += 1
-                if j + 1 < n:
-                    end = tokens[j + 1].end_pos
-                    out.append(Tok("PLACEHOLDER", self.source.text[tok.start_pos:end], tok.start_pos, end))
-                    i = j + 2
-                    continue
-            out.append(tok)
-            i += 1
-        return out
-
-    def foreign_keyword(self, tokens: list[Tok], i: int) -> str | None:
-        """The RAPID keyword that the name at ``tokens[i]`` (first on its line) stands for: `END_IF` alone on its
-        line (a `;` may follow), `ELSIF cond THEN`."""
-        tok = tokens[i]
-        word = FOREIGN_KEYWORDS.get(tok.value.upper())
-        if word is None:
-            return None
-        line = self.line(tok.start_pos)
-        rest = []
-        for t in tokens[i + 1:i + 200]:
-            if self.line(t.start_pos) != line:
-                break
-            rest.append(t.type)
-        if word == "ELSEIF":
-            return word if "THEN" in rest else None
-        return word if rest in ([], ["SEMICOLON"]) else None
-
-    def is_call(self, tokens: list[Tok], i: int, routines: set[str]) -> bool:
-        """Whether the word at ``tokens[i]`` (TRY, CATCH, …) is a call of a procedure of that name: one the file
-        declares, or one written as RAPID calls are — followed on its line by an argument or by `;`."""
-        word = tokens[i].value.upper()
-        if i + 1 >= len(tokens):
-            return False
-        nxt = tokens[i + 1]
-        if self.line(nxt.start_pos) != self.line(tokens[i].end_pos):
-            return False  # alone on its line: `TRY`, `CATCH`, `FINALLY` of another language
-        if word in routines and nxt.type not in ("LBRACE", "COLON"):
-            return True
-        if word == "THROW":
-            return False
-        if nxt.type in ("STRING", "NUMBER", "BACKSLASH", "SEMICOLON"):
-            return True
-        after = tokens[i + 2] if i + 2 < len(tokens) else None
-        return nxt.type == "NAME" and after is not None and after.type in ("SEMICOLON", "COMMA", "BACKSLASH")
-
-    def glued_module(self, tokens: list[Tok], i: int) -> bool:
-        """A name that ends in MODULE followed on its line by a lone name (`ERR_XMODULE Other`): a module header
-        pasted at the cursor in the middle of a line, glued to the word before it."""
-        tok = tokens[i]
-        if len(tok.value) <= len("MODULE") or not tok.value.upper().endswith("MODULE") or i + 1 >= len(tokens):
-            return False
-        name = tokens[i + 1]
-        line = self.line(tok.start_pos)
-        if name.type != "NAME" or self.line(name.start_pos) != line:
-            return False
-        after = tokens[i + 2] if i + 2 < len(tokens) else None
-        return after is None or self.line(after.start_pos) != line or after.type == "LPAR"
-
-    def stale_tail(self, tokens: list[Tok]) -> list[Tok]:
-        """Drop, and report once, what follows the ENDMODULE of the file's last module when it holds no module
-        of its own: the end of an older version of the file left behind by an editor, or the rest of a module
-        that a pasted module cut in two."""
-        last_module = max((k for k, t in enumerate(tokens) if t.type == "MODULE"), default=None)
-        if last_module is None:
-            return tokens
-        end = next((k for k in range(last_module + 1, len(tokens)) if tokens[k].type == "ENDMODULE"), None)
-        if end is None or end + 1 >= len(tokens):
-            return tokens
-        first, last = tokens[end + 1], tokens[-1]
-        a, b = self.line(first.start_pos), self.line(last.end_pos)
-        where = f"line {a}" if a == b else f"lines {a}-{b}"
-        if self.glued:
-            why = "the rest of the module that the pasted module cut in two"
-        else:
-            why = "left over after the module's end, as when an editor saves over a longer file"
-        self.report(P.UNEXPECTED_TOKEN, f"text after ENDMODULE (line {self.line(tokens[end].start_pos)}): "
-                    f"{where} are {why}", first.start_pos, first.end_pos,
-                    "delete everything after ENDMODULE, or move what is still needed inside the module",
-                    (tokens[end].end_pos, len(self.source.text), "\n"), "Delete the text after ENDMODULE")
-        return tokens[:end + 1]
 
     # -- cutting the file into pieces -----------------------------------------------------------------------
     def chunks(self, tokens: list[Tok]) -> list[_Chunk]:
@@ -830,302 +577,6 @@ class _Recovery:
             j = i + 1
         self.mark_lost(tokens, min(start, i), j)
         return j, self.declaration_stub(tokens, start, j, driver), j
-
-    def more_commas(self, start: int, at: int, tok: Tok) -> bool:
-        """Another comma missing in the statement whose first missing comma was reported: one finding for the
-        statement (`MoveJ p10 v100 fine tool0;`), its fix inserting every comma."""
-        if self.commas is None or self.commas[0] != start or not self.problems or self.problems[-1] is not \
-                self.commas[1]:
-            return False
-        _, problem, places = self.commas
-        places.append((at, describe(tok)))
-        a, b = places[0][0], places[-1][0]
-        text = self.source.text
-        repaired, prev = [], a
-        for offset, _ in places:
-            repaired.append(text[prev:offset] + ",")
-            prev = offset
-        names = [what for _, what in places]
-        problem.message = "expected `,` between the arguments, before " + ", ".join(names[:-1]) + " and " + names[-1]
-        problem.fix = (a, b, "".join(repaired))
-        problem.fix_title = f"Insert {len(places)} commas"
-        problem.span = self.span(problem.span.start, tok.start_pos)
-        return True
-
-    # -- units repaired whole: brace blocks, parameters ------------------------------------------------------
-    def else_if(self, tokens: list[Tok], opener: Tok, i: int) -> tuple[Tok, Tok] | None:
-        """The `ELSE IF` (two words on one line) after ``opener`` and before ``tokens[i]``, if any."""
-        k = tokens.index(opener)
-        for a, b in zip(tokens[k:i], tokens[k + 1:i]):
-            if a.type == "ELSE" and b.type == "IF" and self.line(a.start_pos) == self.line(b.start_pos):
-                return a, b
-        return None
-
-    def brace_at(self, tokens: list[Tok], start: int, i: int) -> int | None:
-        """The index of a `{` that ends the line of the block header at ``tokens[start]`` (`IF cond {`)."""
-        n = len(tokens)
-        if start >= n or tokens[start].type not in BRACE_CLOSER:
-            return None
-        line = self.line(tokens[start].start_pos)
-        for b in range(start + 1, min(i + 1, n)):
-            t = tokens[b]
-            if self.line(t.start_pos) != line:
-                return None
-            if t.type == "LBRACE" and (b + 1 == n or self.line(tokens[b + 1].start_pos) != line):
-                return b
-        return None
-
-    def brace_block(self, tokens: list[Tok], i: int, driver: Driver, checkpoint, note):
-        """Repair a block written with braces: its `{` is reported once and read as THEN/DO, the matching `}`
-        as the block's END keyword, `} ELSE {` as ELSE."""
-        tok = tokens[i]
-        snapshot, start = checkpoint
-        b = self.brace_at(tokens, start, i)
-        if b is not None:
-            head, brace = tokens[start], tokens[b]
-            kw = "THEN" if head.type in ("IF", "ELSEIF") else "DO"
-            closer = BRACE_CLOSER[head.type]
-            note(P.UNEXPECTED_TOKEN, f"RAPID blocks are not written with braces: {head.type} … needs `{kw}` here "
-                 f"and {closer} at the end of the block", brace.start_pos, brace.end_pos,
-                 f"write `{kw}` instead of `{{` and `{closer}` instead of the matching `}}`",
-                 (brace.start_pos, brace.end_pos, kw), f"Replace `{{` with {kw}")
-            probe = snapshot.copy()
-            try:
-                for t in tokens[start:b]:
-                    probe.feed(t)
-                probe.feed(Tok(kw, "", brace.start_pos, brace.end_pos))
-            except ParseFailure:
-                # the header itself is broken too (`FOR i IN range(3) {`): it is skipped as in panic mode
-                probe = snapshot.copy()
-                try:
-                    for t in self.synthetic_header(head, brace, tokens[start + 1] if start + 1 < b else None):
-                        probe.feed(t)
-                except ParseFailure:
-                    return None
-                self.lost += 1
-                self.mark_lost(tokens, start, b + 1)
-            self.braces.append(closer)
-            self.sync_here = True
-            return b + 1, probe
-        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
-        same_line = nxt is not None and self.line(nxt.start_pos) == self.line(tok.start_pos)
-        if tok.type == "LBRACE" and i and tokens[i - 1].type in ("THEN", "DO", "ELSE") and not same_line \
-                and not (tokens[i - 1].type == "ELSE" and self.braces):
-            # `IF c THEN {` … `}` … ENDIF: the block is already delimited; both braces are one defect
-            note(P.UNEXPECTED_TOKEN, f"RAPID blocks are not written with braces: the block after "
-                 f"{tokens[i - 1].type} ends with its END keyword, so `{{` and its `}}` go",
-                 tok.start_pos, tok.end_pos, "delete the `{` and the matching `}`",
-                 (tokens[i - 1].end_pos, tok.end_pos, ""), "Delete `{`")
-            self.braces.append("")
-            self.sync_here = True
-            return i + 1, driver
-        if not self.braces:
-            return None
-        if tok.type == "LBRACE" and i and tokens[i - 1].type == "ELSE" and not same_line:
-            self.sync_here = True
-            return i + 1, driver  # `ELSE {`: the brace belongs to the block already reported
-        if tok.type == "RBRACE" and self.starts_line(tokens, i):
-            if same_line and nxt.type in ("ELSE", "ELSEIF"):
-                return i + 1, driver  # `} ELSE {`: the block goes on
-            if not self.braces[-1]:  # the `}` of `THEN {`, reported with it
-                self.braces.pop()
-                self.sync_here = True
-                return i + 1, driver
-            probe = driver.copy()
-            try:
-                probe.feed(Tok(self.braces[-1], "", tok.start_pos, tok.end_pos))
-            except ParseFailure:
-                return None
-            self.braces.pop()
-            self.sync_here = True
-            return i + 1, probe
-        return None
-
-    def end_word(self, chunk: _Chunk, tokens: list[Tok]) -> None:
-        """`END_FUNC`, `END`, `ENDPROCEDURE` … closing a routine: one finding, read as the routine's END keyword."""
-        if chunk.kind != "routine_chunk" or len(tokens) < 3 or tokens[-1].type != "NAME":
-            return
-        last = tokens[-1]
-        word = last.value.upper().replace("_", "")
-        head = next((t for t in tokens[:3] if t.type in ROUTINE_START), None)
-        if head is None or not (word == "END" or (word.startswith("END") and word[3:] in (
-                "PROC", "FUNC", "TRAP", "PROCEDURE", "FUNCTION", "SUB", "ROUTINE"))):
-            return
-        if tokens[-2].type not in SYNC_AFTER and self.line(tokens[-2].end_pos) == self.line(last.start_pos):
-            return
-        end_kw = "END" + head.type
-        self.report(P.UNEXPECTED_TOKEN, f"`{last.value}` does not close a routine in RAPID: write {end_kw}",
-                    last.start_pos, last.end_pos, f"RAPID ends a {head.type} with {end_kw}",
-                    (last.start_pos, last.end_pos, end_kw), f"Replace with {end_kw}")
-        tokens[-1] = Tok(end_kw, last.value, last.start_pos, last.end_pos)
-
-    def dims_before_name(self, tokens: list[Tok], i: int, checkpoint, note):
-        """`VAR num{3} a := …;` (dimensions written after the type, as in C): reported once with the declaration
-        rewritten, and read as `VAR num a{3} := …;`."""
-        snapshot, start = checkpoint
-        k = start + 1 if start < len(tokens) and tokens[start].type in ("LOCAL", "TASK") else start
-        if not (tokens[i].type == "LBRACE" and i == k + 2 and tokens[k].type in ("VAR", "PERS", "CONST")
-                and tokens[k + 1].type == "NAME"):
-            return None
-        m = i + 1
-        while m < len(tokens) and tokens[m].type in ("NUMBER", "COMMA", "NAME", "STAR", "ADD_OP"):
-            m += 1
-        if m + 1 >= len(tokens) or tokens[m].type != "RBRACE" or tokens[m + 1].type != "NAME":
-            return None
-        name = tokens[m + 1]
-        probe = snapshot.copy()
-        try:
-            for t in tokens[start:i] + [name] + tokens[i:m + 1]:
-                probe.feed(t)
-        except ParseFailure:
-            return None
-        text = self.source.text
-        dims = text[tokens[i].start_pos:tokens[m].end_pos]
-        note(P.UNEXPECTED_TOKEN, f"the dimensions of `{name.value}` go after its name, not after the type",
-             tokens[i].start_pos, name.end_pos, f"write `{tokens[k].value} {tokens[k + 1].value} {name.value}{dims}`",
-             (tokens[i].start_pos, name.end_pos, f" {name.value}{dims}"), "Move the dimensions after the name")
-        return m + 2, probe
-
-    def parameter_range(self, tokens: list[Tok]) -> tuple[int, int] | None:
-        """(index of the `(`, index of the `)`) of a PROC/FUNC header's parameter list; without a `)`, the index
-        of the first token that cannot be part of the list."""
-        n = len(tokens)
-        k = 1 if n and tokens[0].type == "LOCAL" else 0
-        if k >= n or tokens[k].type not in ("PROC", "FUNC"):
-            return None
-        k += 3 if tokens[k].type == "FUNC" else 2
-        if k >= n or tokens[k].type != "LPAR":
-            return None
-        for m in range(k + 1, n):
-            t = tokens[m].type
-            if t == "RPAR":
-                return k, m
-            if t == "SEMICOLON" and any(x.type == "RPAR" for x in tokens[m + 1:m + 8]
-                                        if self.line(x.start_pos) == self.line(tokens[m].start_pos)):
-                continue  # `(num a; num b)`: a `;` typed for `,` — the list goes on to its `)`
-            if t == "SEMICOLON" or (t in LINE_SYNC and t not in ("NAME", "VAR", "PERS", "PLACEHOLDER")):
-                return k, m
-        return k, n
-
-    def broken_parameter(self, tokens: list[Tok], i: int, failure: ParseFailure, note, driver: Driver,
-                         quiet_until: int):
-        """One bad parameter (`num{*,*} x`) is one finding: it is read as a placeholder and the header goes on,
-        so neither the routine's other parameters nor its body are lost."""
-        lp, rp = self.params
-        tok = tokens[i]
-        if tok.type == "SEMICOLON" and "COMMA" in failure.expected:
-            probe = driver.copy()
-            try:
-                probe.feed(Tok("COMMA", ",", tok.start_pos, tok.end_pos))
-            except ParseFailure:
-                probe = None
-            if probe is not None:
-                note(P.UNEXPECTED_TOKEN, "parameters are separated by `,`, not `;`", tok.start_pos, tok.end_pos,
-                     "write `,` between the parameters", (tok.start_pos, tok.end_pos, ","), "Replace `;` with `,`")
-                return i + 1, probe, quiet_until
-        depth, p = 0, lp + 1
-        for m in range(lp + 1, i):
-            t = tokens[m].type
-            if t == "LBRACE":
-                depth += 1
-            elif t == "RBRACE":
-                depth = max(depth - 1, 0)
-            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR", "SEMICOLON"):
-                p = m + 1
-        e = i
-        while e < rp:  # the parameter ends at the next `,` `\\` `|` outside its braces, or at the `)`
-            t = tokens[e].type
-            if t == "LBRACE":
-                depth += 1
-            elif t == "RBRACE":
-                depth = max(depth - 1, 0)
-            elif depth == 0 and t in ("COMMA", "BACKSLASH", "VBAR", "SEMICOLON"):
-                break
-            e += 1
-        point = self.param_points.get(p)
-        if point is None:
-            return None
-        a = tokens[p].start_pos if p < e else tok.start_pos
-        b = tokens[e - 1].end_pos if p < e else tok.start_pos
-        probe = point.copy()
-        try:
-            probe.feed(Tok("PLACEHOLDER", "", a, b))  # no `<…>` text: not an editor placeholder for RL113
-        except ParseFailure:
-            return None
-        text = self.source.text[a:b] if p < e else ""
-        kinds = [t.type for t in tokens[p:e]]
-        first = 1 if kinds and kinds[0] in ("VAR", "PERS", "INOUT") else 0
-        if (len(kinds) >= first + 4 and kinds[first] == "NAME" and kinds[first + 1] == "LBRACE"
-                and kinds[-1] == "NAME" and kinds[-2] == "RBRACE"):
-            mode = tokens[p].value + " " if first else ""
-            dims = "".join(t.value for t in tokens[p + first + 1:e - 1])
-            note(P.UNEXPECTED_TOKEN, f"parameter `{text}`: the dimensions go after the parameter's name",
-                 a, b, f"write `{mode}{tokens[p + first].value} {tokens[e - 1].value}{dims}`",
-                 (a, b, f"{mode}{tokens[p + first].value} {tokens[e - 1].value}{dims}"), "Move the dimensions")
-        else:
-            what = expected_text(failure.expected, self.spelling)
-            where = f" in parameter `{text}`" if text else ""
-            note(P.UNEXPECTED_TOKEN, f"unexpected {describe(tok)}{where}" + (f"; expected {what}" if what else ""),
-                 tok.start_pos, tok.end_pos, "a parameter is `[VAR|PERS|INOUT] type name`, with `{*}` after the "
-                 "name for an open array; optional parameters start with `\\`")
-        self.lost += 1
-        self.mark_lost(tokens, p, e)
-        return e, probe, e
-
-    def mark_lost(self, tokens: list[Tok], a: int, b: int) -> None:
-        """Note that ``tokens[a:b]`` did not reach the tree (the semantic tier keeps out of that text)."""
-        b = min(b, len(tokens))
-        if a < b:
-            self.lost_spans.append((tokens[a].start_pos, tokens[b - 1].end_pos))
-
-    def declaration_stub(self, tokens: list[Tok], start: int, end: int, driver: Driver) -> Driver:
-        """A skipped data declaration still declares its name: `VAR num n := {1, 2};` becomes `VAR num n;`, so
-        that the statements using ``n`` are checked against its type instead of reported as undefined."""
-        k = start
-        if k < end and tokens[k].type in ("LOCAL", "TASK"):
-            k += 1
-        if not (k + 2 < end and tokens[k].type in ("VAR", "PERS", "CONST") and tokens[k + 1].type == "NAME"
-                and tokens[k + 2].type == "NAME"):
-            return driver
-        at = tokens[end - 1].end_pos
-        for upto in (self.dims_end(tokens, k + 3, end), k + 3):
-            probe = driver.copy()
-            try:
-                for t in tokens[start:upto]:
-                    probe.feed(t)
-                probe.feed(Tok("SEMICOLON", "", at, at))
-            except ParseFailure:
-                continue
-            return probe
-        return driver
-
-    @staticmethod
-    def dims_end(tokens: list[Tok], k: int, end: int) -> int:
-        """The index after a declaration's `{…}` dimensions starting at ``k`` (``k`` when there are none)."""
-        if k >= end or tokens[k].type != "LBRACE":
-            return k
-        for m in range(k + 1, end):
-            if tokens[m].type == "RBRACE":
-                return m + 1
-            if tokens[m].type not in ("NUMBER", "COMMA", "NAME"):
-                break
-        return k
-
-    def starts_line(self, tokens, j) -> bool:
-        return j == 0 or self.line(tokens[j - 1].end_pos) != self.line(tokens[j].start_pos)
-
-    @staticmethod
-    def synthetic_header(head: Tok, closer: Tok, var: Tok | None = None) -> list[Tok]:
-        """A header that parses, standing for a broken one (a FOR keeps its own loop variable's name)."""
-        a, b = head.start_pos, closer.end_pos
-        if head.type in ("IF", "ELSEIF"):
-            return [Tok(head.type, head.value, a, a), Tok("TRUE", "TRUE", a, b), Tok("THEN", "THEN", b, b)]
-        if head.type == "WHILE":
-            return [Tok("WHILE", "WHILE", a, a), Tok("TRUE", "TRUE", a, b), Tok("DO", "DO", b, b)]
-        name = var.value if var is not None and var.type == "NAME" else "i"
-        return [Tok("FOR", "FOR", a, a), Tok("NAME", name, a, a), Tok("FROM", "FROM", a, a), Tok("NUMBER", "1", a, a),
-                Tok("TO", "TO", a, a), Tok("NUMBER", "1", a, b), Tok("DO", "DO", b, b)]
-
 
 def recover(parser, source: SourceFile):
     """Parse a file that failed the fast path, piece by piece; returns a ``ParseResult``."""
