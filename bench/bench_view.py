@@ -18,23 +18,12 @@ import argparse
 import statistics
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-PYRAMID = REPO / "fixtures" / "programs" / "seed" / "orange_pyramid.mod"
-CELL = REPO / "fixtures" / "cells" / "seed_pick_place.yaml"
-
-
-def median_s(fn, runs: int) -> float:
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
+from bench_pyramid import CELL, PYRAMID, median_s  # noqa: E402  (the pyramid benchmark's program, cell and timer)
 
 
 def main() -> int:
