@@ -15,7 +15,8 @@ from rapidlint.execution.values import Signal
 from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
-    from rapidlint.execution.interpreter import Frame, Interpreter
+    from rapidlint.execution.frames import Frame
+    from rapidlint.execution.interpreter import Interpreter
 
 
 class BoundArgs:

@@ -18,7 +18,8 @@ from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.execution.arguments import BoundArgs
-    from rapidlint.execution.interpreter import Frame, Interpreter
+    from rapidlint.execution.frames import Frame
+    from rapidlint.execution.interpreter import Interpreter
 
 Handler = Callable[["Interpreter", "BoundArgs", "Frame", ast.Node], None]
 INSTRUCTIONS: dict[str, Handler] = dict(MOTION_INSTRUCTIONS)

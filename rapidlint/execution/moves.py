@@ -29,7 +29,8 @@ from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.execution.arguments import BoundArgs
-    from rapidlint.execution.interpreter import Frame, Interpreter
+    from rapidlint.execution.frames import Frame
+    from rapidlint.execution.interpreter import Interpreter
 
 #: v_tcp of ``vmax`` (mm/s): ABB gives it per robot; the joint speed limits of the model bound moves anyway.
 VMAX_TCP = 7000.0

@@ -359,7 +359,7 @@ class Termination(str, Enum):
     no_entry = "no-entry"  # the entry routine does not exist in the task
     blocked = "blocked"  # a wait that nothing in the cell can ever satisfy (WaitDI/WaitUntil without \MaxTime)
     too_deep = "too-deep"  # blocks or expressions nested deeper than the simulator evaluates (not a program error)
-    too_large = "too-large"  # an array larger than the simulation holds (interpreter.MAX_ARRAY_VALUES)
+    too_large = "too-large"  # an array larger than the simulation holds (limits.MAX_ARRAY_VALUES)
 
 
 @dataclass(slots=True)
