@@ -89,7 +89,7 @@ def name_score(written: str, candidate: str) -> float:
 def arguments_fit(routine: Any, node: Any, types: Any) -> bool:
     """Whether the call's arguments bind to the built-in ``routine`` without a problem, and their known types
     are accepted."""
-    from rapidlint.semantic.types import compatible
+    from rapidlint.semantic.type_algebra import compatible
 
     sig = catalog_signature(routine)
     args = node.args

@@ -138,7 +138,7 @@ def no_init_repair(decl: ast.DataDecl, source: str) -> Repair | None:
 
 def repair_of(e: ast.Node, expected: Any, actual: Any, text: str) -> Repair | None:
     """:func:`value_repair` for two :class:`~rapidlint.semantic.types.RType`."""
-    from rapidlint.semantic.types import value_key
+    from rapidlint.semantic.type_algebra import value_key
 
     return value_repair(e, expected.key, value_key(actual), text, expected_dims=expected.dims,
                         actual_dims=actual.dims)
@@ -167,7 +167,7 @@ def operator_repair(op: str, left: Any, right: Any, e: ast.Binary, f: Any) -> tu
 def operator_hint(op: str, left: Any, right: Any, e: ast.Binary | None = None,
                    f: Any = None) -> str | None:
     """The hint for operator ``op`` not defined for these operand types, written with the operands as written."""
-    from rapidlint.semantic.types import value_key
+    from rapidlint.semantic.type_algebra import value_key
 
     lk, rk = value_key(left), value_key(right)
     lt = _text(f, e.left) if e is not None and f is not None else "a"
