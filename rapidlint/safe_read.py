@@ -28,6 +28,7 @@ from typing import Iterator
 
 MAX_FILE_BYTES = 32 * 1024 * 1024  # the largest RAPID module of the corpus is ~2 MB; generated ones ~10 MB
 MAX_PATH_CHARS = 4096  # PATH_MAX on Linux: a longer name cannot be opened anyway
+MAX_NAME_BYTES = 255  # NAME_MAX: a longer file or folder name makes every stat raise ENAMETOOLONG
 VCS_MARKERS = (".git", ".hg", ".svn")
 
 # The active roots, innermost last; each is (resolved root, what it is called in messages).
@@ -95,6 +96,9 @@ def check(path: str | Path, what: str = "path", *, base: Path | None = None,
         raise UnsafePath(f"{what}: the path contains a NUL character")
     if len(text) > MAX_PATH_CHARS:
         raise UnsafePath(f"{what}: the path is {len(text)} characters long (at most {MAX_PATH_CHARS})")
+    longest = max(len(part.encode("utf-8", "surrogatepass")) for part in text.replace("\\", "/").split("/"))
+    if longest > MAX_NAME_BYTES:
+        raise UnsafePath(f"{what}: a name in the path is {longest} bytes long (at most {MAX_NAME_BYTES})")
     try:
         p = Path(text).expanduser() if text.startswith("~") else Path(text)
     except (RuntimeError, KeyError):  # `~nobody-such/x`: no home directory for that user

@@ -135,13 +135,26 @@ def test_symlink_inside_the_root_to_a_file_outside(world):
     assert SECRET not in out and "outside the server root" in out
 
 
-@pytest.mark.parametrize("path", ["prog/x\x00.mod", "a" * 100_000, "prog/" + "x/" * 30_000 + "y.mod",
-                                  "~no-such-user-here/x.mod"])
+MALFORMED = ["prog/x\x00.mod", "a" * 100_000, "prog/" + "x/" * 30_000 + "y.mod", "~no-such-user-here/x.mod",
+             "0" * 300, "prog/" + "y" * 256 + ".mod", "~0"]  # the last three found by the long MCP fuzz run
+
+
+@pytest.mark.parametrize("path", MALFORMED)
 def test_malformed_paths_are_a_clear_tool_error(world, path):
     root, _ = world
     tools = RapidlintTools(root, no_plugins=True)
     with pytest.raises(ToolInputError) as info:
         tools.validate_rapid(path=path)
+    message = str(info.value)
+    assert "internal error" not in message and len(message) < 3000, message[:300]
+
+
+@pytest.mark.parametrize("cell", MALFORMED[4:])
+def test_malformed_cell_paths_are_a_clear_tool_error(world, cell):
+    root, _ = world
+    tools = RapidlintTools(root, no_plugins=True)
+    with pytest.raises(ToolInputError) as info:
+        tools.validate_rapid(source="MODULE m\nENDMODULE\n", cell=cell)
     message = str(info.value)
     assert "internal error" not in message and len(message) < 3000, message[:300]
 
