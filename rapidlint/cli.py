@@ -226,7 +226,7 @@ class _StartUp:
     Start-up allocates tens of thousands of long-lived objects (modules, classes, pydantic schemas); the collector
     would scan them again and again without finding garbage (~15 ms of a ``check``). :meth:`done` is called when
     the real work begins: the objects of the start-up are moved to the oldest generation in one step (as the
-    engine does after a run, see ``rapidlint.engine``), and the collector runs again, so that repeated runs (the
+    engine does after a run, see ``rapidlint.gc_pause``), and the collector runs again, so that repeated runs (the
     passes of ``--fix``) have their cyclic garbage collected.
     """
 
@@ -242,9 +242,9 @@ class _StartUp:
         if not self.paused:
             return
         self.paused = False
-        if gc.get_freeze_count() == 0:  # someone else's freeze is left alone
-            gc.freeze()
-            gc.unfreeze()
+        from rapidlint.gc_pause import move_to_oldest
+
+        move_to_oldest()
         gc.enable()
 
 

@@ -27,14 +27,12 @@ from __future__ import annotations
 
 import os
 import traceback
-import gc
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
-from rapidlint import call_budget
+from rapidlint import call_budget, gc_pause
 from rapidlint.config import Config, ConfigResolver, Overrides
 from rapidlint.context import AnalysisFailed, ParsedFile, RuleContext, TaskContext
 from rapidlint.diagnostics import Diagnostic, Edit, Fix, Location, Related, Severity, Tier
@@ -122,7 +120,7 @@ class Linter:
             if not p.exists() and not (sources and _resolve(p) in sources):
                 raise UsageError(f"{p}: no such file or directory")
         run = _Run(self, paths, sources or {})
-        with _without_cyclic_gc():
+        with gc_pause.paused():
             return run.execute()
 
     def discover(self, paths: Sequence[str | Path]) -> Discovered:
@@ -144,7 +142,7 @@ class Linter:
         run = _Run(self, paths, sources or {})
         if only is not None:
             run.only = {_resolve(Path(p)) for p in only}
-        with _without_cyclic_gc():
+        with gc_pause.paused():
             return run.execute(found=found)
 
     def reload_config(self) -> None:
@@ -163,7 +161,7 @@ class Linter:
         """Lint one module given as text; ``path`` is used for messages and to find the configuration."""
         source = SourceFile.from_bytes(text, path) if isinstance(text, bytes) else SourceFile.from_text(text, path)
         run = _Run(self, [], {})
-        with _without_cyclic_gc():
+        with gc_pause.paused():
             return run.execute(stdin=source)
 
     # ------------------------------------------------------------------------------------------------ helpers
@@ -179,34 +177,6 @@ class Linter:
                 raise InputError(f"the built-in catalog (RobotWare {robotware}) cannot be loaded: {exc}") from None
             self._catalogs[robotware] = catalog
         return catalog
-
-
-@contextmanager
-def _without_cyclic_gc():
-    """Run without the cyclic garbage collector, and restore its state after.
-
-    Parsing allocates millions of small, acyclic nodes that stay alive until the report is built; the collector
-    keeps re-scanning the growing trees without finding garbage (reference counting frees what dies). Measured on
-    the corpus: 6.2 s CPU with the collector (even at a 100 000-object threshold), 5.0 s without.
-
-    Simply re-enabling it at the end would make the next allocation collect the youngest generation, which by then
-    holds every object of the run (1.3 million on the corpus: 0.6 s). Instead the run's objects are moved to the
-    oldest generation in one step (``freeze`` + ``unfreeze`` merge the generation lists without scanning them), as
-    if they had survived the young collections; the next full collection looks at them again. That is sound only
-    because a run creates no reference cycles: a dropped report is freed by reference counting at once (see
-    tests/engine/test_memory.py). When someone else has frozen objects (a pre-fork server, say), their freeze is
-    left alone and the collector is just re-enabled.
-    """
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if gc.get_freeze_count() == 0:
-            gc.freeze()
-            gc.unfreeze()
-        if was_enabled:
-            gc.enable()
 
 
 def lint_paths(paths: Sequence[str | Path], config: Config | str | Path | None = None, *,

@@ -1,7 +1,7 @@
 """A dropped report is freed by reference counting: a run leaves no reference cycles behind.
 
 The engine runs with the cyclic collector off and hands the run's objects to the oldest generation at the end
-(see ``engine._without_cyclic_gc``), which the collector rarely visits. Any cycle that holds a report would keep
+(see ``rapidlint.gc_pause``), which the collector rarely visits. Any cycle that holds a report would keep
 a whole run's trees, analyses and trace alive in a long-lived process (an editor, the MCP server, a generation
 loop), so there must be none.
 """

@@ -129,3 +129,63 @@ def test_memory_is_flat_over_1000_lint_calls(root):
     grown = after - before
     assert grown < 2_000_000, f"memory grew by {grown / 1000:.0f} kB over 1 000 calls ({grown / 1000:.2f} kB per call)"
     print(f"grown {grown / 1000:.0f} kB over 1000 calls")
+
+
+def _tracked_objects() -> int:
+    return len(gc.get_objects())
+
+
+def test_lint_calls_in_fresh_threads_leave_no_garbage_behind(root):
+    """Every lint pauses the cyclic collector and hands its objects to the oldest generation, which CPython's
+    automatic full collections never counted: the cyclic garbage that threads and the server's framework leave
+    between calls was never collected (a fresh thread per call: ~10 000 objects and ~850 kB of memory per call; the
+    MCP server over stdio with generated tool calls: ~10 kB per call). Counted without forcing a collection, as a
+    long-running server lives."""
+    tools = RapidlintTools(root, no_plugins=True)
+
+    def call_in_fresh_thread():
+        t = threading.Thread(target=tools.validate_rapid, kwargs={"source": QUICK})
+        t.start()
+        t.join()
+
+    for _ in range(30):
+        call_in_fresh_thread()
+    before = _tracked_objects()
+    for _ in range(300):
+        call_in_fresh_thread()
+    grown = _tracked_objects() - before
+    # the collection policy lets garbage reach a quarter of the live objects (at least 20 000) before it collects
+    bound = before * 0.3 + 25_000
+    assert grown < bound, f"{grown} more objects tracked after 300 calls ({grown / 300:.0f} per call), bound {bound:.0f}"
+
+
+def test_a_cancelled_call_stops_in_the_middle_of_a_large_parse():
+    """The parser's token stream polls the call's budget: a call cancelled while one big file is being parsed
+    stops within a few thousand tokens (it used to run the whole parse, and the rules after it, first)."""
+    from rapidlint.source import SourceFile
+    from rapidlint.syntax import parse
+
+    big = "MODULE big\n" + "".join(f"  VAR num n{i} := {i};\n" for i in range(60_000)) + "ENDMODULE\n"
+    cancel = threading.Event()
+    cancel.set()
+    with call_budget.scope(cancel, None):
+        with pytest.raises(call_budget.CallAborted):
+            parse(SourceFile.from_text(big, "big.mod"))
+    assert parse(SourceFile.from_text(big, "big.mod")).ok  # outside a scope nothing polls
+
+
+def test_polled_polls_every_n_items():
+    seen = []
+    cancel = threading.Event()
+
+    def items():
+        for i in range(10):
+            if i == 5:
+                cancel.set()
+            seen.append(i)
+            yield i
+
+    with call_budget.scope(cancel, None):
+        with pytest.raises(call_budget.CallAborted):
+            list(call_budget.polled(items(), every=3))
+    assert seen == [0, 1, 2, 3, 4, 5]  # stopped at the 6th item, the first poll after the cancel

@@ -1,0 +1,86 @@
+"""Running without the cyclic garbage collector, and handing its work back afterwards.
+
+Parsing allocates millions of small, acyclic nodes that stay alive until the report is built; the collector keeps
+re-scanning the growing trees without finding garbage (reference counting frees what dies). Measured on the
+corpus: 6.2 s CPU with the collector (even at a 100 000-object threshold), 5.0 s without. So a run pauses it
+(:func:`paused`), and so does the command's start-up (``rapidlint.cli``).
+
+Simply re-enabling it at the end would make the next allocation collect the youngest generation, which by then
+holds every object of the run (1.3 million on the corpus: 0.6 s). Instead :func:`move_to_oldest` moves them to the
+oldest generation in one step (``freeze`` + ``unfreeze`` merge the generation lists without scanning them), as if
+they had survived the young collections.
+
+That move has a cost a one-shot command never sees but a server does: CPython starts a full collection only when
+the objects that *survived* young collections since the last one pass a quarter of the oldest generation, and the
+objects moved here are not counted. A long-running process (the MCP and language servers) that pauses around
+every call would therefore never collect the cyclic garbage its threads and its framework leave between calls:
+an MCP server grew ~10 kB per call, ~850 kB per call when each call ran in a fresh thread (measured with
+generated tool calls). So the move keeps CPython's rule itself: it counts the objects it tracks, and once they
+pass a quarter of what the last full collection left, the next pause runs one first
+(:data:`FULL_COLLECTION_SHARE`).
+"""
+
+from __future__ import annotations
+
+import gc
+import threading
+from contextlib import contextmanager
+from typing import Iterator
+
+#: A full collection runs once the objects moved to the oldest generation since the last one pass this share of
+#: the objects that collection left alive (CPython's own threshold for its automatic full collections).
+FULL_COLLECTION_SHARE = 0.25
+#: ... and never for fewer objects than this (a small process would otherwise collect after every call).
+MIN_FULL_COLLECTION_OBJECTS = 20_000
+
+_lock = threading.Lock()
+_baseline: int | None = None  # objects tracked after the last full collection (or at the first move)
+
+
+@contextmanager
+def paused() -> Iterator[None]:
+    """Run the block without the cyclic collector; afterwards its objects go to the oldest generation and the
+    collector's earlier state is restored. Overlapping blocks (threads) are fine: the last one out that found the
+    collector enabled enables it again.
+
+    The full collection that is due (see the module's docstring) runs when a block *starts*: by then the caller
+    has usually dropped the previous run's report, while at the end of a block the run's objects are all still
+    alive (a one-shot ``check`` would pay a full scan of them for nothing)."""
+    was_enabled = gc.isenabled()
+    if was_enabled:
+        collect_if_due()
+    gc.disable()
+    try:
+        yield
+    finally:
+        move_to_oldest()
+        if was_enabled:
+            gc.enable()
+
+
+def move_to_oldest() -> None:
+    """Move every tracked object to the oldest generation in one step. When someone else has frozen objects (a
+    pre-fork server, say), their freeze is left alone."""
+    if gc.get_freeze_count() == 0:
+        gc.freeze()
+        gc.unfreeze()
+
+
+def collect_if_due() -> bool:
+    """Run a full collection when the collector tracks a quarter more objects than the last one left alive (the
+    first call only takes the measure). True when it collected."""
+    global _baseline
+    if gc.get_freeze_count() != 0:
+        return False  # someone else's freeze: their objects are not ours to count
+    gc.freeze()
+    tracked = gc.get_freeze_count()  # every object the collector tracks, counted without a scan
+    gc.unfreeze()
+    with _lock:
+        if _baseline is None:
+            _baseline = tracked
+            return False
+        if tracked - _baseline <= max(_baseline * FULL_COLLECTION_SHARE, MIN_FULL_COLLECTION_OBJECTS):
+            return False
+        found = gc.collect()
+        _baseline = max(0, tracked - found)
+        return True

@@ -1,0 +1,80 @@
+"""The collector pause of a run (rapidlint.gc_pause): runs go without the cyclic collector, and the garbage a
+long-running process makes between runs is still collected."""
+
+from __future__ import annotations
+
+import gc
+
+import pytest
+
+from rapidlint import gc_pause
+
+
+@pytest.fixture(autouse=True)
+def fresh_measure(monkeypatch):
+    monkeypatch.setattr(gc_pause, "_baseline", None)
+    assert gc.isenabled()
+    yield
+    assert gc.isenabled()
+
+
+def make_cycles(n: int) -> None:
+    for _ in range(n):
+        a: list = []
+        a.append(a)
+
+
+def test_the_collector_is_off_inside_and_back_on_after():
+    with gc_pause.paused():
+        assert not gc.isenabled()
+        with gc_pause.paused():  # nested (or another thread's) pause
+            assert not gc.isenabled()
+        assert not gc.isenabled()
+    assert gc.isenabled()
+
+
+def test_a_collector_turned_off_by_the_caller_stays_off():
+    gc.disable()
+    try:
+        with gc_pause.paused():
+            pass
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
+
+
+def test_cyclic_garbage_made_inside_runs_is_collected_by_a_later_run():
+    """Cycles made while the collector is off are moved to the oldest generation; without the policy nothing
+    would ever collect them (CPython does not count moved objects towards its full collections)."""
+    with gc_pause.paused():
+        pass  # the first pause takes the measure
+    start = len(gc.get_objects())
+    collected = 0
+    for _ in range(60):
+        with gc_pause.paused():
+            make_cycles(2_000)  # 120 000 garbage lists in all
+        collected += gc_pause.collect_if_due()
+    grown = len(gc.get_objects()) - start
+    assert collected >= 1
+    assert grown < start * gc_pause.FULL_COLLECTION_SHARE + gc_pause.MIN_FULL_COLLECTION_OBJECTS + 2_000
+
+
+def test_no_collection_while_little_has_changed(monkeypatch):
+    calls = []
+    monkeypatch.setattr(gc, "collect", lambda *a: calls.append(a) or 0)
+    for _ in range(20):
+        with gc_pause.paused():
+            make_cycles(10)
+    assert calls == []
+
+
+def test_someone_elses_freeze_is_left_alone():
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        with gc_pause.paused():
+            pass
+        assert gc_pause.collect_if_due() is False
+        assert gc.get_freeze_count() == frozen
+    finally:
+        gc.unfreeze()
