@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 GRAMMAR_PATH = Path(__file__).with_name("rapid.lark")
@@ -43,8 +44,15 @@ class GrammarTables:
     punctuation: dict[str, str]  # literal punctuation of the grammar → terminal name (lark names anonymous ones)
 
 
+@lru_cache(maxsize=1)
 def grammar_tables() -> GrammarTables:
-    """The tables from the cache, or built by lark (and stored) when the grammar or lark changed."""
+    """The tables, read once per process and shared by every thread's parser (they are never mutated; a server
+    starts threads all the time, and each used to unpickle its own copy)."""
+    return load_grammar_tables()
+
+
+def load_grammar_tables() -> GrammarTables:
+    """The tables from the per-user cache, or built by lark (and stored) when the grammar or lark changed."""
     from rapidlint import cache
 
     text = GRAMMAR_PATH.read_bytes()

@@ -30,43 +30,44 @@ def cached_files(directory):
 
 
 def test_first_use_builds_and_stores_then_the_cache_is_read(cache_home, monkeypatch):
-    built = tables.grammar_tables()
+    built = tables.load_grammar_tables()
     assert len(cached_files(cache_home)) == 1
 
     def no_build(grammar):
         raise AssertionError("the tables were built again although the cache holds them")
 
     monkeypatch.setattr(tables, "build_tables", no_build)
-    again = tables.grammar_tables()
+    again = tables.load_grammar_tables()
     assert again == built
     assert again.start_states.keys() == set(tables.START_SYMBOLS)
 
 
 @pytest.mark.parametrize("damage", [b"", b"not a pickle", b"\x80\x05garbage"])
 def test_a_damaged_cache_is_rebuilt(cache_home, damage):
-    good = tables.grammar_tables()
+    good = tables.load_grammar_tables()
     (path,) = cached_files(cache_home)
     path.write_bytes(damage)
-    assert same_grammar(tables.grammar_tables(), good)
+    assert same_grammar(tables.load_grammar_tables(), good)
     assert path.read_bytes() != damage
 
 
 def test_a_changed_grammar_is_a_miss(cache_home, monkeypatch, tmp_path):
-    tables.grammar_tables()
+    tables.load_grammar_tables()
     grammar = tmp_path / "rapid.lark"
     grammar.write_text(tables.GRAMMAR_PATH.read_text(encoding="utf-8") + "\n// changed\n", encoding="utf-8")
     monkeypatch.setattr(tables, "GRAMMAR_PATH", grammar)
     calls = []
     real = tables.build_tables
     monkeypatch.setattr(tables, "build_tables", lambda text: calls.append(1) or real(text))
-    tables.grammar_tables()
+    tables.load_grammar_tables()
     assert calls == [1]
     assert len(cached_files(cache_home)) == 2  # the old key's file is kept for another installation
 
 
 def test_no_cache_and_an_unwritable_cache_still_parse(tmp_path, monkeypatch):
     monkeypatch.setenv("RAPIDLINT_NO_CACHE", "1")
-    assert tables.grammar_tables().rules
+    assert tables.load_grammar_tables().rules
+    tables.grammar_tables.cache_clear()  # the parser below reads them afresh
     blocker = tmp_path / "file"
     blocker.write_text("not a directory")
     monkeypatch.delenv("RAPIDLINT_NO_CACHE")
@@ -77,7 +78,7 @@ def test_no_cache_and_an_unwritable_cache_still_parse(tmp_path, monkeypatch):
 
 
 def test_parsing_with_warm_tables_does_not_import_lark(cache_home):
-    tables.grammar_tables()  # warm the cache in this process's cache home
+    tables.load_grammar_tables()  # warm the cache in this process's cache home
     code = ("import sys\nfrom rapidlint.syntax import parse_text\n"
             "assert parse_text('MODULE m\\nENDMODULE\\n').ok\nprint('lark' in sys.modules)")
     env_cache = str(cache_home.parent)
@@ -85,3 +86,14 @@ def test_parsing_with_warm_tables_does_not_import_lark(cache_home):
                          env={"XDG_CACHE_HOME": env_cache, "PATH": "", "PYTHONPATH": ":".join(sys.path)})
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"
+
+
+def test_the_tables_are_read_once_per_process_and_shared_by_threads():
+    import threading
+
+    first = tables.grammar_tables()
+    seen = []
+    thread = threading.Thread(target=lambda: seen.append(RapidParser().grammar))
+    thread.start()
+    thread.join()
+    assert seen == [first] and seen[0] is first
