@@ -145,6 +145,54 @@ def store(name: str, key: str, value: Any) -> None:
     _prune(path, name, len(key))
 
 
+def write_page(folder: str, name: str, text: str, *, limit: int = 1 << 20) -> Path | None:
+    """Keep ``text`` as the file ``folder/name`` of the cache directory (a page an editor opens, such as a rule's
+    documentation) and return its path, or None when the cache is off or cannot be trusted or written.
+
+    The same rules as for the cache's entries: the cache directory and ``folder`` must be the user's own and
+    writable by nobody else, an existing file is read only when it is a regular file of the user's (never through
+    a link, never a FIFO that would block, at most ``limit`` bytes), and a new text is written to a temporary file
+    and renamed over the old one, so a link planted in its place is replaced, not written through."""
+    root = cache_dir()
+    if root is None or "/" in folder or "/" in name or name.startswith("."):
+        return None
+    directory = root / folder
+    path = directory / name
+    data = text.encode("utf-8")
+    try:
+        directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if not (trusted(root, directory=True) and trusted(directory, directory=True)):
+            return None
+        if trusted(path, directory=False) and _read_own(path, limit) == data:
+            return path
+        tmp = directory / f".{name}.{os.getpid()}.tmp"
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+    except OSError:
+        return None
+    return path
+
+
+def _read_own(path: Path, limit: int) -> bytes | None:
+    """The bytes of a regular file (opened without following a link and without blocking), or None."""
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+    try:
+        fd = os.open(path, flags)
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as f:
+        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+            return None
+        data = f.read(limit + 1)
+    return data if len(data) <= limit else None
+
+
 def _prune(path: Path, name: str, key_length: int) -> None:
     """Remove all but the :data:`KEEP` most recently written files of ``name`` (``path`` was just written)."""
     others = []

@@ -1,13 +1,12 @@
 """Where a diagnostic's code links to: the rule's documentation.
 
 rapidlint has no hosted documentation site, so by default each rule's page is written once per rapidlint version as
-a Markdown file in the per-user cache (``rules-<version>/RL204.md``) and linked with a ``file:`` URI, which editors
-open offline. ``initializationOptions.ruleUrl`` (a template with ``{code}`` and ``{name}``) links elsewhere.
+a Markdown file in the per-user cache (``rules-<version>/RL204.md``, under the cache's trust rules:
+:func:`rapidlint.cache.write_page`) and linked with a ``file:`` URI, which editors open offline. ``initializationOptions.ruleUrl`` (a template with ``{code}`` and ``{name}``) links elsewhere.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 from rapidlint import __version__
@@ -41,17 +40,7 @@ class RuleDocs:
         return href
 
     def _write(self, rule: Any) -> str | None:
-        from rapidlint.cache import cache_dir
+        from rapidlint.cache import write_page
 
-        directory = cache_dir()
-        if directory is None:
-            return None
-        path = Path(directory) / f"rules-{__version__}" / f"{rule.code}.md"
-        text = rule_markdown(rule, self.registry)
-        try:
-            if not path.exists() or path.read_text(encoding="utf-8") != text:
-                path.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
-                path.write_text(text, encoding="utf-8")
-        except OSError:
-            return None
-        return path_to_uri(path)
+        path = write_page(f"rules-{__version__}", f"{rule.code}.md", rule_markdown(rule, self.registry))
+        return None if path is None else path_to_uri(path)

@@ -81,3 +81,66 @@ def test_load_refuses_foreign_globals_and_untrusted_files(tmp_path, monkeypatch)
         os.chown(path, 12345, 12345)
         path.chmod(0o600)
         assert cache.load("t", "k", lambda v: True, (type(Path("/")),)) is None
+
+
+# ------------------------------------------------------------------------- pages (the language server's rule docs)
+
+
+@pytest.fixture
+def cache_home(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    monkeypatch.delenv(cache.NO_CACHE_ENV, raising=False)
+    return tmp_path / "xdg" / "rapidlint"
+
+
+def test_a_page_is_written_once_and_rewritten_when_it_changed(cache_home):
+    path = cache.write_page("rules-1", "RL204.md", "first\n")
+    assert path == cache_home / "rules-1" / "RL204.md" and path.read_text() == "first\n"
+    assert oct(path.stat().st_mode & 0o777) == "0o600"
+    mtime = path.stat().st_mtime_ns
+    assert cache.write_page("rules-1", "RL204.md", "first\n") == path and path.stat().st_mtime_ns == mtime
+    assert cache.write_page("rules-1", "RL204.md", "second\n") == path and path.read_text() == "second\n"
+
+
+def test_a_link_planted_as_a_page_is_replaced_not_written_through(cache_home, tmp_path):
+    victim = tmp_path / "bashrc"
+    victim.write_text("the user's own file\n")
+    (cache_home / "rules-1").mkdir(parents=True, mode=0o700)
+    (cache_home / "rules-1" / "RL204.md").symlink_to(victim)
+    path = cache.write_page("rules-1", "RL204.md", "page\n")
+    assert victim.read_text() == "the user's own file\n"
+    assert path is not None and not path.is_symlink() and path.read_text() == "page\n"
+
+
+def test_a_fifo_planted_as_a_page_does_not_block(cache_home):
+    (cache_home / "rules-1").mkdir(parents=True, mode=0o700)
+    os.mkfifo(cache_home / "rules-1" / "RL204.md")
+    path = cache.write_page("rules-1", "RL204.md", "page\n")  # would block forever reading the FIFO
+    assert path is not None and path.is_file() and path.read_text() == "page\n"
+
+
+def test_pages_are_not_written_into_a_folder_others_can_write(cache_home):
+    (cache_home / "rules-1").mkdir(parents=True, mode=0o700)
+    os.chmod(cache_home / "rules-1", 0o777)
+    assert cache.write_page("rules-1", "RL204.md", "page\n") is None
+    assert not (cache_home / "rules-1" / "RL204.md").exists()
+    assert cache.write_page("../x", "RL204.md", "page\n") is None
+
+
+def test_the_language_server_does_not_write_a_rule_page_through_a_planted_link(cache_home, tmp_path):
+    """Its rule pages used to be written with ``Path.write_text``, following a link planted in their place."""
+    pytest.importorskip("lsprotocol")
+    from rapidlint import __version__
+    from rapidlint.engine import Linter
+    from rapidlint.lsp.docs import RuleDocs
+
+    victim = tmp_path / "bashrc"
+    victim.write_text("the user's own file\n")
+    folder = cache_home / f"rules-{__version__}"
+    folder.mkdir(parents=True, mode=0o700)
+    os.chmod(cache_home, 0o700)
+    (folder / "RL102.md").symlink_to(victim)
+    href = RuleDocs(Linter(no_plugins=True).registry).href("RL102")
+    assert victim.read_text() == "the user's own file\n"
+    assert href is not None and href.startswith("file:") and href.endswith("/RL102.md")
+    assert "RL102" in (folder / "RL102.md").read_text() and not (folder / "RL102.md").is_symlink()
