@@ -5,8 +5,8 @@ error handling, an analysis cache) swallows it:
 
 * :func:`scope` / :func:`poll`: a cooperative budget for one call. The MCP server opens a scope per tool call
   (its cancel event and a deadline); long loops — the interpreter every 1 024 statements, the engine between
-  rules — call :func:`poll`, which raises :class:`CallAborted` once the call was cancelled or is past its
-  deadline. Outside a scope :func:`poll` costs one context-variable read.
+  rules, the parser's token stream every 2 048 tokens (:func:`polled`) — call :func:`poll`, which raises
+  :class:`CallAborted` once the call was cancelled or is past its deadline. Outside a scope :func:`poll` costs one context-variable read.
 * :func:`time_limit`: a pre-emptive limit for code that never polls (a third-party rule). In the main thread it
   uses ``SIGALRM`` (which also interrupts a blocking ``sleep``); in other threads it raises the exception in the
   thread asynchronously (``PyThreadState_SetAsyncExc``: delivered at the next bytecode, so a rule stuck inside
@@ -20,7 +20,9 @@ import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Iterator
+from typing import Iterable, Iterator, TypeVar
+
+T = TypeVar("T")
 
 
 class CallAborted(BaseException):
@@ -54,6 +56,23 @@ def scope(cancel: threading.Event | None = None, budget_s: float | None = None) 
         yield
     finally:
         _SCOPE.reset(token)
+
+
+def active() -> bool:
+    """True inside a :func:`scope` (code with a hot loop can then afford to poll; outside one it need not)."""
+    return _SCOPE.get() is not None
+
+
+def polled(items: Iterable[T], every: int = 2048) -> Iterator[T]:
+    """``items``, polling once every ``every`` items (the parser's token stream inside an MCP call: a single
+    large file stops at its next few thousand tokens, not after its whole parse)."""
+    n = 0
+    for item in items:
+        n += 1
+        if n == every:
+            n = 0
+            poll()
+        yield item
 
 
 def poll() -> None:

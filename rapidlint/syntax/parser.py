@@ -12,6 +12,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass, field
 
+from rapidlint import call_budget
 from rapidlint.source import SourceFile
 from rapidlint.syntax import ast
 from rapidlint.syntax.build import AstBuilder
@@ -54,7 +55,9 @@ class RapidParser:
         return self._tables
 
     def tokens(self, text: str, start: int = 0, end: int | None = None):
-        return tokenize(text, self.punct_types, start, end)
+        tokens = tokenize(text, self.punct_types, start, end)
+        # inside an MCP call's budget the stream polls it, so a cancelled call stops mid-file
+        return call_budget.polled(tokens) if call_budget.active() else tokens
 
     def parse(self, source: SourceFile) -> ParseResult:
         self.builder.begin(source.lines)
