@@ -106,17 +106,13 @@ def _hypothesis_properties(seeds):
 
     def mutated_exec(case):
         seed, data, _ = case
-        start = time.process_time()
         check_input(data, "mutant" + Path(seed).suffix.lower(), linter=_exec_linter())
-        _bounded(start)
         return data
 
     mcp = _McpWorld()
 
     def mcp_call(case):
-        start = time.process_time()
         mcp.call(*case)
-        _bounded(start)
         return repr(case)
 
     props = [
@@ -167,15 +163,46 @@ def _exec_linter():
     return _EXEC_LINTER
 
 
-def _bounded(start: float) -> None:
+def _reset_peak_rss() -> bool:
+    """Reset the kernel's peak-RSS mark of this process (Linux: ``/proc/self/clear_refs``), so that the next
+    :func:`_peak_rss_kb` is the peak of one input alone; False where that is not possible."""
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
+
+
+def _peak_rss_kb() -> int:
+    """The process's peak RSS since the last reset (``VmHWM``), else since it started (``ru_maxrss``)."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
     import resource
 
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
+def _start_input() -> float:
+    _reset_peak_rss()
+    return time.process_time()
+
+
+def _bounded(start: float) -> None:
+    """Raise when the input just run took more than HANG_S of CPU or the process's RSS peaked over 1 GB while it
+    ran. The failure's first line names only the kind (the figures follow), so that every input over a bound is
+    one distinct failure, not one per figure."""
     took = time.process_time() - start
     if took > HANG_S:
-        raise AssertionError(f"hang: one input took {took:.1f} s of CPU (> {HANG_S:g} s)")
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        raise AssertionError(f"hang: one input took more than {HANG_S:g} s of CPU\n{took:.1f} s")
+    rss = _peak_rss_kb()
     if rss > RSS_LIMIT_KB:
-        raise AssertionError(f"memory: peak RSS {rss // 1024} MB (> 1 GB)")
+        raise AssertionError(f"memory: the process's RSS peaked over 1 GB\npeak {rss // 1024} MB")
 
 
 SECRET = "fuzz-SECRET-d41d8cd9"
@@ -299,12 +326,14 @@ def _trace(text, cell):
 
 
 def _counting(body, state):
-    """The property body, counting inputs and remembering the last one (hypothesis replays the minimal failing
-    example last)."""
+    """The property body, counting inputs, remembering the last one (hypothesis replays the minimal failing
+    example last) and holding each to issue #14's bounds (:func:`_bounded`)."""
     def counted(value):
         state["count"] += 1
         state["input"] = value
+        start = _start_input()
         body(value)
+        _bounded(start)
 
     return counted
 
@@ -397,7 +426,7 @@ def _atheris_child_main(argv: list[str]) -> None:
     def one_input(data: bytes) -> None:
         stats["inputs"] += 1
         try:
-            start = time.process_time()
+            start = _start_input()
             check_input(data, "fuzz.mod", linter=linter)
             _bounded(start)
         except Exception as exc:  # noqa: BLE001 - recorded and counted; fuzzing goes on
