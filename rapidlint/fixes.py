@@ -222,6 +222,9 @@ def fix_paths(linter: "Linter", paths: list, *, unsafe: bool = False) -> FixResu
         if not applied_pass:
             break
         applied_total += applied_pass
+        # drop the previous pass's trees and analyses before the next pass builds its own (peak memory, and the
+        # collector's next full collection, see rapidlint.gc_pause, scans only what is alive)
+        todo = report = None
         report = linter.lint_paths(paths, sources=current)
     changed = {}
     for path, original in originals.items():
@@ -250,6 +253,7 @@ def fix_source(linter: "Linter", text: str | bytes, path: str = "<stdin>", *, un
         except UnicodeEncodeError:
             break
         applied_total += applied
+        fixes = report = None  # as in fix_paths
         report = linter.lint_source(source.raw, path)
     report.fixed = applied_total
     changed = {original.path: (original, source.text)} if source.text != original.text else {}

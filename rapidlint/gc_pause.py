@@ -15,26 +15,26 @@ the objects that *survived* young collections since the last one pass a quarter 
 objects moved here are not counted. A long-running process (the MCP and language servers) that pauses around
 every call would therefore never collect the cyclic garbage its threads and its framework leave between calls:
 an MCP server grew ~10 kB per call, ~850 kB per call when each call ran in a fresh thread (measured with
-generated tool calls). So the move keeps CPython's rule itself: it counts the objects it tracks, and once they
-pass a quarter of what the last full collection left, the next pause runs one first
-(:data:`FULL_COLLECTION_SHARE`).
+generated tool calls). So the pause keeps CPython's rule itself: once the memory in use has grown by a quarter
+since the last full collection, the next pause runs one first (:data:`FULL_COLLECTION_SHARE`).
 """
 
 from __future__ import annotations
 
 import gc
+import sys
 import threading
 from contextlib import contextmanager
 from typing import Iterator
 
-#: A full collection runs once the objects moved to the oldest generation since the last one pass this share of
-#: the objects that collection left alive (CPython's own threshold for its automatic full collections).
+#: A full collection runs once the allocated memory blocks have grown by this share of what the last one left
+#: (the share CPython itself uses for its automatic full collections, there counted in objects).
 FULL_COLLECTION_SHARE = 0.25
-#: ... and never for fewer objects than this (a small process would otherwise collect after every call).
-MIN_FULL_COLLECTION_OBJECTS = 20_000
+#: ... and never for less growth than this (a small process would otherwise collect after every call).
+MIN_FULL_COLLECTION_BLOCKS = 50_000
 
 _lock = threading.Lock()
-_baseline: int | None = None  # objects tracked after the last full collection (or at the first move)
+_baseline: int | None = None  # allocated blocks after the last full collection (or at the first measure)
 
 
 @contextmanager
@@ -67,20 +67,21 @@ def move_to_oldest() -> None:
 
 
 def collect_if_due() -> bool:
-    """Run a full collection when the collector tracks a quarter more objects than the last one left alive (the
-    first call only takes the measure). True when it collected."""
+    """Run a full collection when a quarter more memory blocks are allocated than the last one left (the first
+    call only takes the measure). True when it collected.
+
+    The measure is ``sys.getallocatedblocks()`` (every block of Python's object allocator, cyclic garbage
+    included), which costs nothing to read; counting the objects the collector tracks walks them all."""
     global _baseline
     if gc.get_freeze_count() != 0:
-        return False  # someone else's freeze: their objects are not ours to count
-    gc.freeze()
-    tracked = gc.get_freeze_count()  # every object the collector tracks, counted without a scan
-    gc.unfreeze()
+        return False  # someone else's freeze: the collection is theirs to plan
+    blocks = sys.getallocatedblocks()
     with _lock:
         if _baseline is None:
-            _baseline = tracked
+            _baseline = blocks
             return False
-        if tracked - _baseline <= max(_baseline * FULL_COLLECTION_SHARE, MIN_FULL_COLLECTION_OBJECTS):
+        if blocks - _baseline <= max(_baseline * FULL_COLLECTION_SHARE, MIN_FULL_COLLECTION_BLOCKS):
             return False
-        found = gc.collect()
-        _baseline = max(0, tracked - found)
+        gc.collect()
+        _baseline = sys.getallocatedblocks()
         return True

@@ -4,6 +4,7 @@ long-running process makes between runs is still collected."""
 from __future__ import annotations
 
 import gc
+import sys
 
 import pytest
 
@@ -48,15 +49,16 @@ def test_cyclic_garbage_made_inside_runs_is_collected_by_a_later_run():
     would ever collect them (CPython does not count moved objects towards its full collections)."""
     with gc_pause.paused():
         pass  # the first pause takes the measure
-    start = len(gc.get_objects())
+    start = sys.getallocatedblocks()
     collected = 0
     for _ in range(60):
         with gc_pause.paused():
             make_cycles(2_000)  # 120 000 garbage lists in all
         collected += gc_pause.collect_if_due()
-    grown = len(gc.get_objects()) - start
+    grown = sys.getallocatedblocks() - start
     assert collected >= 1
-    assert grown < start * gc_pause.FULL_COLLECTION_SHARE + gc_pause.MIN_FULL_COLLECTION_OBJECTS + 2_000
+    # at most one pause's worth of cycles (2 000 lists, two blocks each) past the point where a collection is due
+    assert grown < start * gc_pause.FULL_COLLECTION_SHARE + gc_pause.MIN_FULL_COLLECTION_BLOCKS + 4_000
 
 
 def test_no_collection_while_little_has_changed(monkeypatch):

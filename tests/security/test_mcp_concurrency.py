@@ -131,16 +131,18 @@ def test_memory_is_flat_over_1000_lint_calls(root):
     print(f"grown {grown / 1000:.0f} kB over 1000 calls")
 
 
-def _tracked_objects() -> int:
-    return len(gc.get_objects())
+def _allocated_blocks() -> int:
+    import sys
+
+    return sys.getallocatedblocks()
 
 
 def test_lint_calls_in_fresh_threads_leave_no_garbage_behind(root):
     """Every lint pauses the cyclic collector and hands its objects to the oldest generation, which CPython's
     automatic full collections never counted: the cyclic garbage that threads and the server's framework leave
     between calls was never collected (a fresh thread per call: ~10 000 objects and ~850 kB of memory per call; the
-    MCP server over stdio with generated tool calls: ~10 kB per call). Counted without forcing a collection, as a
-    long-running server lives."""
+    MCP server over stdio with generated tool calls: ~10 kB per call). Measured in allocated memory blocks, without
+    forcing a collection, as a long-running server lives."""
     tools = RapidlintTools(root, no_plugins=True)
 
     def call_in_fresh_thread():
@@ -150,13 +152,14 @@ def test_lint_calls_in_fresh_threads_leave_no_garbage_behind(root):
 
     for _ in range(30):
         call_in_fresh_thread()
-    before = _tracked_objects()
+    before = _allocated_blocks()
     for _ in range(300):
         call_in_fresh_thread()
-    grown = _tracked_objects() - before
-    # the collection policy lets garbage reach a quarter of the live objects (at least 20 000) before it collects
-    bound = before * 0.3 + 25_000
-    assert grown < bound, f"{grown} more objects tracked after 300 calls ({grown / 300:.0f} per call), bound {bound:.0f}"
+    grown = _allocated_blocks() - before
+    # the collection policy lets garbage grow to a quarter of what is alive (at least 50 000 blocks) before it
+    # collects; the old code left ~10 000 objects (~20 000 blocks) per call
+    bound = before * 0.3 + 60_000
+    assert grown < bound, f"{grown} more memory blocks after 300 calls ({grown / 300:.0f} per call), bound {bound:.0f}"
 
 
 def test_a_cancelled_call_stops_in_the_middle_of_a_large_parse():
