@@ -18,7 +18,7 @@ from rapidlint.semantic import absvalues as av
 from rapidlint.semantic.absvalues import Range, Token
 from rapidlint.semantic.flow import MAX_DEPTH, iter_nodes, iter_statements, nested_bodies, routine_bodies, \
     written_arguments
-from rapidlint.semantic.values import UNKNOWN, _index, is_number
+from rapidlint.semantic.values import UNKNOWN, _index, finite, is_number
 from rapidlint.syntax import ast
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -272,7 +272,7 @@ class Evaluator:
             return UNKNOWN
         t = type(e)
         if t is ast.NumLit:
-            return float(e.value)
+            return finite(float(e.value))
         if t is ast.BoolLit:
             return bool(e.value)
         if t is ast.StrLit:

@@ -18,6 +18,8 @@ unsafe.
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 from typing import Any
 
@@ -51,7 +53,10 @@ def _number(e: ast.Node) -> float | None:
     return None
 
 
-def _num_text(v: float) -> str:
+def _num_text(v: float, text: str) -> str:
+    """A number as a RAPID literal (``2`` not ``2.0``); a literal past the float range (``1e400``) as written."""
+    if not math.isfinite(v):
+        return text.strip()
     return str(int(v)) if v == int(v) else repr(v)
 
 
@@ -87,7 +92,7 @@ def value_repair(e: ast.Node, expected: str, actual: str, text: str, *, expected
             return Repair(f"a bool is not a number; to count it write `IF {text} THEN n := 1; ENDIF` or use a num")
     if expected == "string":
         if n is not None:
-            literal = f'"{_num_text(n)}"'
+            literal = f'"{_num_text(n, text)}"'
             return Repair(f"a string is written in quotes: `{literal}`",
                           _replace(e, literal, f"Write `{literal}`", True))
         if actual in NUMERIC:
@@ -100,12 +105,12 @@ def value_repair(e: ast.Node, expected: str, actual: str, text: str, *, expected
         v = min(SPEEDS, key=lambda s: (abs(s - n), s))
         exact = v == n
         word = f"v{v}"
-        why = "" if exact else f" (the predefined speed nearest {_num_text(n)} mm/s; or declare a speeddata)"
+        why = "" if exact else f" (the predefined speed nearest {_num_text(n, text)} mm/s; or declare a speeddata)"
         return Repair(f"a speed is speeddata: write `{word}`{why}", _replace(e, word, f"Write `{word}`", exact))
     if expected == "zonedata" and n is not None and n >= 0:
         z = min(ZONES, key=lambda s: (abs(s - n), s))
         word = "fine" if n == 0 else f"z{z}"
-        why = "" if z == n else f" (the predefined zone nearest {_num_text(n)} mm)"
+        why = "" if z == n else f" (the predefined zone nearest {_num_text(n, text)} mm)"
         return Repair(f"a zone is zonedata: write `{word}`{why}" + (" for a stop point" if n == 0 else ""),
                       _replace(e, word, f"Write `{word}`", z == n and n != 0))
     return None

@@ -96,9 +96,15 @@ def _operands(node: ast.Node) -> list[ast.Node]:
     return []
 
 
+def finite(v: Any) -> Any:
+    """``v``, or UNKNOWN when it is a number past the float range (``1e400``, ``1E308 * 10``) or NaN: RAPID stops
+    with an overflow there, and nothing downstream (indexes, ranges, text) can reason with such a value."""
+    return UNKNOWN if isinstance(v, float) and not math.isfinite(v) else v
+
+
 def _leaf(node: ast.Node, names: NameResolver | None) -> Any:
     if isinstance(node, ast.NumLit):
-        return float(node.value)
+        return finite(float(node.value))
     if isinstance(node, ast.StrLit):
         return node.value
     if isinstance(node, ast.BoolLit):
@@ -143,6 +149,10 @@ def _index(base: Any, indices: list[Any]) -> Any:
 
 
 def _unary(op: str, v: Any) -> Any:
+    return finite(_unary_value(op, v))
+
+
+def _unary_value(op: str, v: Any) -> Any:
     op = op.upper()
     if op == "NOT":
         return (not v) if isinstance(v, bool) else UNKNOWN
@@ -158,6 +168,13 @@ def _unary(op: str, v: Any) -> Any:
 
 
 def _binary(op: str, a: Any, b: Any) -> Any:
+    result = _binary_value(op, a, b)
+    if isinstance(result, list):
+        return result if all(finite(x) is not UNKNOWN for x in result) else UNKNOWN
+    return finite(result)
+
+
+def _binary_value(op: str, a: Any, b: Any) -> Any:
     op = op.upper()
     if op in ("AND", "OR", "XOR"):
         if not (isinstance(a, bool) and isinstance(b, bool)):

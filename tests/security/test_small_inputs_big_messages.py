@@ -113,3 +113,31 @@ def test_a_20000_box_scene_is_refused_at_once_with_the_right_message():
         parse_cell(cell.replace("scene:\n", "scene:\n" + boxes, 1), "big.yaml")
     assert time.process_time() - t0 < 5  # 22 s before, ending in a message about aliases the file does not have
     assert "alias" not in str(info.value) and "lines" in str(info.value) and str(info.value).startswith("big.yaml:")
+
+
+# Found by the long fuzz run (grammar-programs): `0{StrLen(1e400)}` crashed RL240's repair hint with
+# OverflowError; the same literal as an index, a FOR bound, a DIV operand ... crashed the data-flow rules
+# (RL285-RL289) and the type checker. A number past the float range is RL276, and to every analysis it is unknown.
+@pytest.mark.parametrize("declaration", ["VAR num a{2};", "VAR num a{-1e400};"])
+@pytest.mark.parametrize("statement", [
+    "x := a{1e400};", "a{1e400} := 1;", "x := a{-1e400};", "FOR i FROM 1 TO 1e400 DO\n    ENDFOR",
+    "n := StrLen(1e400);", "WaitTime 1e400;", "x := 1e400 DIV 2;", "x := 1e400 MOD 1e400;",
+    "TEST 1e400\n    CASE 1e400:\n      x := 1;\n    ENDTEST", "s := NumToStr(1e400, 2);", "x := 1E308 * 10;",
+    "x := a{1E308 * 10};", "SetDO do1, 1e400;", "IF 1e400 = 1e400 THEN\n      x := 1;\n    ENDIF",
+])
+def test_a_number_past_the_float_range_is_one_error_and_crashes_nothing(exec_linter, declaration, statement):
+    src = (f"MODULE m\n  {declaration}\n  VAR num x;\n  VAR num n;\n  VAR string s;\n  PROC main()\n    {statement}\n"
+           "  ENDPROC\nENDMODULE\n")
+    report = exec_linter.lint_source(src, "m.mod")
+    found = _findings(report)
+    assert not report.errors and not any(c == "RL001" for c, _, _ in found), found
+    if "1e400" in declaration + statement:
+        assert "RL276" in {c for c, _, _ in found}, found
+
+
+def test_the_fuzz_runs_minimal_example_gets_its_findings():
+    src = ("%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\nMODULE A\nALIAS num A;\nLOCAL PROC A()\n"
+           "<VAR> := 0{StrLen(1e400)};\nENDPROC\nENDMODULE")
+    report = Linter(no_plugins=True).lint_source(src, "gen.mod")
+    codes = {d.code for d in report.diagnostics}
+    assert not report.errors and "RL001" not in codes and {"RL276", "RL253", "RL210"} <= codes, codes
