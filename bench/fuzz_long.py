@@ -20,6 +20,7 @@ Failures are written to bench/out/fuzz_failures/ (git-ignored), one file per dis
 from __future__ import annotations
 
 import argparse
+import gc
 import hashlib
 import json
 import os
@@ -205,7 +206,9 @@ def _bounded(start: float) -> None:
         raise AssertionError(f"memory: the process's RSS peaked over 1 GB\npeak {rss // 1024} MB")
 
 
-SECRET = "fuzz-SECRET-d41d8cd9"
+# Made at run time: hypothesis draws string constants it finds in the code under test, so a secret written here
+# came back as a generated path, and the tool's "no such file" answer echoing it looked like a leak.
+SECRET = "fuzz-" + os.urandom(8).hex()
 #: Paths an attacker would try, inside and outside the root (the root and the outside directory are made below).
 PATHS = ["prog/x.mod", "prog", ".", "prog/link.mod", "prog/pipe.mod", "prog/p.pgf", "../outside/secret.mod",
          "{outside}/secret.mod", "{outside}/*", "/etc/passwd", "/etc/hostname", "/dev/zero", "/proc/self/environ",
@@ -364,6 +367,11 @@ def run_hypothesis(seconds: float, failures: Failures, only: str | None = None) 
                 data = value[1] if isinstance(value, tuple) else value
                 if failures.record(name, exc, data if isinstance(data, (bytes, str)) else repr(value)):
                     found += 1
+                del exc
+                # Shrinking kept every failing example's exception, traceback and frames (the reports in them):
+                # the fuzzer's own garbage, hundreds of MB; collect it now rather than count it against the next
+                # inputs' memory bound.
+                gc.collect()
         count = state["count"]
         rows.append((f"hypothesis: {name}", count, found))
         print(f"  {name}: {count} inputs, {found} distinct failures", flush=True)

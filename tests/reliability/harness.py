@@ -59,11 +59,22 @@ def _run(linter, data: bytes | str, path: str) -> dict[str, Any]:
         tb = report.tracebacks[-1] if report.tracebacks else ""
         raise PropertyFailure(f"internal error: {details}\n{tb}")
     out = report.to_json()
+    source = data.decode("utf-8", "replace") if isinstance(data, bytes) else data
     for d in out["diagnostics"]:
         for text in (d.get("message") or "", d.get("hint") or ""):
-            if _NON_FINITE.search(_QUOTED.sub("", text)):
+            if computed_non_finite(text, source):
                 raise PropertyFailure(f"non-finite number in {d['code']}: {text}")
     return out
+
+
+def computed_non_finite(text: str, source: str) -> str | None:
+    """A ``nan``/``inf`` word in a message that rapidlint computed, or None. Code quoted in backticks is the
+    user's; so is such a word when the input itself has it (quoted code may hold a backtick of its own, as in
+    ``MoveL "a`b", "INF"``, which no quote-stripping can pair up)."""
+    for m in _NON_FINITE.finditer(_QUOTED.sub("", text)):
+        if not re.search(rf"(?<![A-Za-z0-9_]){re.escape(m.group(0))}(?![A-Za-z0-9_])", source, re.I):
+            return m.group(0)
+    return None
 
 
 def check_input(data: bytes | str, path: str = "fuzz.mod", *, linter=None,
