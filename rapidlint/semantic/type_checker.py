@@ -29,6 +29,10 @@ if TYPE_CHECKING:  # pragma: no cover
     from rapidlint.context import ParsedFile
     from rapidlint.semantic.type_results import TaskTypes
 
+#: An aggregate of the wrong size is written out at the declared size in the hint and fix only up to this many
+#: elements (a fix one cannot read is no help, and `a{100000000}` would not fit in memory).
+MAX_RESIZED_ITEMS = 100
+
 @dataclass(slots=True)
 class _Where:
     file: "ParsedFile"
@@ -481,14 +485,17 @@ class _Checker(_CallChecks):
         if expected.dims:
             size = expected.shape[0] if expected.shape else None
             if size is not None and len(e.items) != size:
-                self.issue("aggregate", e.span,
-                           f"array aggregate has {len(e.items)} element{'s' if len(e.items) != 1 else ''}; "
-                           f"{expected} needs {size}",
-                           hint=f"give exactly {size} values, one per element: "
-                                f"`{resized(self.where.file, e, size)}`",
-                           fix=Fix(message=f"Write {size} values", applicability="unsafe",
-                                   edits=(Edit(start=e.span.start, end=e.span.end,
-                                               content=resized(self.where.file, e, size)),)))
+                message = (f"array aggregate has {len(e.items)} element{'s' if len(e.items) != 1 else ''}; "
+                           f"{expected} needs {size}")
+                if size > MAX_RESIZED_ITEMS:  # `VAR num a{100000000} := [1, 2]`: no aggregate written out
+                    self.issue("aggregate", e.span, message,
+                               hint=f"give exactly {size} values, one per element, or declare the array smaller")
+                else:
+                    text = resized(self.where.file, e, size)
+                    self.issue("aggregate", e.span, message,
+                               hint=f"give exactly {size} values, one per element: `{text}`",
+                               fix=Fix(message=f"Write {size} values", applicability="unsafe",
+                                       edits=(Edit(start=e.span.start, end=e.span.end, content=text),)))
             elem = expected.element()
             for item in e.items:
                 self._aggregate_item(item, elem, depth, None)

@@ -141,3 +141,15 @@ def test_the_fuzz_runs_minimal_example_gets_its_findings():
     report = Linter(no_plugins=True).lint_source(src, "gen.mod")
     codes = {d.code for d in report.diagnostics}
     assert not report.errors and "RL001" not in codes and {"RL276", "RL253", "RL210"} <= codes, codes
+
+
+def test_a_wrong_sized_aggregate_of_a_huge_array_is_not_written_out():
+    """Found by the long fuzz run (atheris, a mutated corpus file): RL255's hint and fix padded the aggregate to
+    the declared size, so `a{100000000} := [1, 2]` built a text of 10^8 values (MemoryError, RL001)."""
+    src = ("MODULE m\n  VAR num a{100000000} := [1, 2];\n  VAR num b{3} := [1, 2];\n  PROC main()\n"
+           "    a{1} := b{1};\n  ENDPROC\nENDMODULE\n")
+    report = Linter(no_plugins=True).lint_source(src, "m.mod")
+    rl255 = sorted((d.location.line, d.hint, d.fix is not None) for d in report.diagnostics if d.code == "RL255")
+    assert not report.errors and "RL001" not in {d.code for d in report.diagnostics}
+    assert rl255 == [(2, "give exactly 100000000 values, one per element, or declare the array smaller", False),
+                     (3, "give exactly 3 values, one per element: `[1, 2, 2]`", True)], rl255
