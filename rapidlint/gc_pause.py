@@ -67,8 +67,8 @@ def move_to_oldest() -> None:
 
 
 def collect_if_due() -> bool:
-    """Run a full collection when a quarter more memory blocks are allocated than the last one left (the first
-    call only takes the measure). True when it collected.
+    """Run a full collection when a quarter more memory blocks are allocated than the last one left, or than the
+    lowest count seen since (the first call only takes the measure). True when it collected.
 
     The measure is ``sys.getallocatedblocks()`` (every block of Python's object allocator, cyclic garbage
     included), which costs nothing to read; counting the objects the collector tracks walks them all."""
@@ -77,7 +77,9 @@ def collect_if_due() -> bool:
         return False  # someone else's freeze: the collection is theirs to plan
     blocks = sys.getallocatedblocks()
     with _lock:
-        if _baseline is None:
+        if _baseline is None or blocks < _baseline:
+            # the first measure, or memory was given back since (a large report dropped): growth counts from the
+            # lowest point, so that garbage is not allowed to pile up to a quarter above an old peak
             _baseline = blocks
             return False
         if blocks - _baseline <= max(_baseline * FULL_COLLECTION_SHARE, MIN_FULL_COLLECTION_BLOCKS):

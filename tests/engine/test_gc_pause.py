@@ -50,15 +50,31 @@ def test_cyclic_garbage_made_inside_runs_is_collected_by_a_later_run():
     with gc_pause.paused():
         pass  # the first pause takes the measure
     start = sys.getallocatedblocks()
+    due = max(start * gc_pause.FULL_COLLECTION_SHARE, gc_pause.MIN_FULL_COLLECTION_BLOCKS)
     collected = 0
-    for _ in range(60):
+    for _ in range(int(2 * due) // 4_000 + 1):  # garbage for two collections, whatever the process holds
         with gc_pause.paused():
-            make_cycles(2_000)  # 120 000 garbage lists in all
+            make_cycles(2_000)  # 2 000 lists, two blocks each
         collected += gc_pause.collect_if_due()
     grown = sys.getallocatedblocks() - start
     assert collected >= 1
-    # at most one pause's worth of cycles (2 000 lists, two blocks each) past the point where a collection is due
-    assert grown < start * gc_pause.FULL_COLLECTION_SHARE + gc_pause.MIN_FULL_COLLECTION_BLOCKS + 4_000
+    # at most one pause's worth of cycles past the point where a collection is due
+    assert grown < due + 4_000 + 1_000
+
+
+def test_growth_counts_from_the_lowest_point_since_the_last_collection(monkeypatch):
+    """A baseline taken at a peak (a large report alive) would let garbage pile up to a quarter above that peak
+    once the report is gone; the baseline follows memory down instead."""
+    calls = []
+    monkeypatch.setattr(gc, "collect", lambda *a: calls.append(a) or 0)
+    blocks = iter([4_000_000, 1_000_000, 1_200_000, 1_300_000, 1_000_000])  # the last: after the collection
+    monkeypatch.setattr(sys, "getallocatedblocks", lambda: next(blocks))
+    assert gc_pause.collect_if_due() is False  # the measure at the peak
+    assert gc_pause.collect_if_due() is False  # the report dropped: the baseline follows down
+    assert gc_pause.collect_if_due() is False  # +200 000 blocks: under a quarter of 1 000 000
+    assert calls == []
+    assert gc_pause.collect_if_due() is True  # +300 000: due (with the old rule, not before 5 000 000)
+    assert len(calls) == 1
 
 
 def test_no_collection_while_little_has_changed(monkeypatch):
