@@ -167,7 +167,10 @@ class Config(BaseModel):
         return self._root
 
     def resolve_path(self, value: str | Path) -> Path:
-        p = Path(value).expanduser()
+        try:
+            p = Path(value).expanduser()
+        except (RuntimeError, KeyError):  # `~nosuchuser/x`: left as written, as a shell leaves it
+            p = Path(value)
         return p if p.is_absolute() else self._root / p
 
     def relative(self, path: str | Path) -> str:

@@ -171,3 +171,18 @@ def test_fifo_and_device_under_the_root_are_refused_without_hanging(world):
     (root / "prog" / "zero.mod").symlink_to("/dev/zero")  # a link out of the root: refused, not read
     with pytest.raises(ToolInputError, match="outside the server root"):
         tools.validate_rapid(path="prog")
+
+
+@pytest.mark.parametrize("key", ["cell", "io", "spec"])
+def test_a_config_key_naming_an_unknown_users_home_is_a_clear_tool_error(world, key):
+    """Found by the long fuzz run: `cell = "~0/x"` in an inline config raised RuntimeError ("Could not determine
+    home directory") from the configuration's path resolution: an internal error. Left unexpanded, as a shell
+    leaves it, it is just a path that is not there."""
+    root, _ = world
+    tools = RapidlintTools(root, no_plugins=True)
+    source = "MODULE m\n  PROC main()\n  ENDPROC\nENDMODULE\n"
+    try:
+        out = tools.validate_rapid(source=source, config=f'{key} = "~0/x.yaml"\n').model_dump_json()
+    except ToolInputError as exc:
+        out = str(exc)
+    assert "internal error" not in out and "home directory" not in out, out[:300]
