@@ -99,13 +99,18 @@ class ExpressionsMixin:
         return base.items[base.flat_index(self._indices(e, frame))]
 
     def _e_component(self, e: ast.Component, frame: Frame) -> Any:
+        base, i = self._component_of(e, frame)
+        return base.values[i]
+
+    def _component_of(self, e: ast.Component, frame: Frame) -> tuple[Record, int]:
+        """The record ``e.base`` evaluates to and the index of component ``e.name`` in it."""
         base = self.eval(e.base, frame)
         if not isinstance(base, Record):
             raise RapidError("TYPE", f"component {e.name.text} of data that is not a record")
         i = base.rtype.index.get(e.name.key)
         if i is None:
             raise RapidError("TYPE", f"{base.rtype.name} has no component {e.name.text}")
-        return base.values[i]
+        return base, i
 
     def _e_call(self, e: ast.Call, frame: Frame) -> Any:
         key = e.name.key
@@ -264,13 +269,7 @@ class ExpressionsMixin:
                 raise RapidError("TYPE", "indexing data that is not an array")
             return ElemSlot(base, base.flat_index(self._indices(e, frame)))
         if isinstance(e, ast.Component):
-            base = self.eval(e.base, frame)
-            if not isinstance(base, Record):
-                raise RapidError("TYPE", f"component {e.name.text} of data that is not a record")
-            i = base.rtype.index.get(e.name.key)
-            if i is None:
-                raise RapidError("TYPE", f"{base.rtype.name} has no component {e.name.text}")
-            return CompSlot(base, i)
+            return CompSlot(*self._component_of(e, frame))
         if isinstance(e, ast.Paren):
             return self.eval_slot(e.inner, frame)
         return ValueSlot(self.eval(e, frame))
